@@ -132,11 +132,29 @@ bool CassieBoardSim::ResetToStandingPose(std::string* error) {
     return false;
   }
   mju_zero(data_->qvel, model_->nv);
+  TiltStanceOntoSlope();
   mj_forward(model_.get(), data_.get());  // stands for mj_step1 of the first step
   CaptureFootForces();
   step_count_ = 0;
   psi_offset_ = WrapAngle(PelvisYaw() - BoardYaw());
   return true;
+}
+
+// The stance is solved on level ground with the board's centre above the origin; the ground plane passes through the
+// origin, so turning robot and board together about world x by the slope puts the wheels on the tilted plane. The
+// rider starts leaning with the board (1 deg per 0.0175 rad) and the balance controller stands it up.
+void CassieBoardSim::TiltStanceOntoSlope() {
+  if (slope_ == 0.0) return;
+  const mjtNum tilt[4] = {std::cos(0.5 * slope_), std::sin(0.5 * slope_), 0.0, 0.0};
+  for (const int adr : {index_.pelvis_qpos, index_.board_qpos}) {
+    mjtNum* pos = data_->qpos + adr;
+    mjtNum turned[3];
+    mju_rotVecQuat(turned, pos, tilt);
+    mju_copy3(pos, turned);
+    mjtNum quat[4];
+    mju_mulQuat(quat, tilt, pos + 3);
+    mju_copy4(pos + 3, quat);
+  }
 }
 
 void CassieBoardSim::SetInitialSpeed(double speed) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -53,7 +54,9 @@ class CassieBoardSim {
 
   // Sweeps: pad friction and board mass (model_variation.h). Call before ResetToStandingPose.
   bool ApplyVariation(const ModelVariation& v, std::string* error) {
-    return ApplyModelVariation(v, model_.get(), data_.get(), error);
+    if (!ApplyModelVariation(v, model_.get(), data_.get(), error)) return false;
+    if (!std::isnan(v.slope)) slope_ = v.slope;
+    return true;
   }
 
   // Gives the robot and the board a common velocity along the board axis (the paper's initial speeds), with the
@@ -82,11 +85,13 @@ class CassieBoardSim {
   CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex& index);
   double PelvisYaw() const;
   double BoardYaw() const;
+  void TiltStanceOntoSlope();
 
   MjModelPtr model_;
   MjDataPtr data_;
   SimIndex index_;
   int64_t step_count_ = 0;
+  double slope_ = 0.0;       // rad, the ground's tilt about world x (ApplyVariation): the stance is tilted with it
   double psi_offset_ = 0.0;  // pelvis yaw minus board yaw in the nominal stance: psi is measured from it
   // Foot contact forces of the last constraint solve, captured inside Step() while contacts and forces agree.
   std::array<double, 3 * kNumContactPoints> foot_force_{};

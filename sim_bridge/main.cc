@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.01, 3.0));
   app.add_option("--board-mass", variation.board_mass, "mass of the board with pads and wheels, kg (scene: 3.3)")
       ->check(CLI::Range(0.1, 50.0));
+  app.add_option("--slope", variation.slope, "ground slope about world x, rad; positive: uphill along the board's "
+                 "initial heading (+y)")
+      ->check(CLI::Range(-0.2, 0.2));
   app.add_flag("--viewer", viewer, "open the MuJoCo window (needs a display)");
   CLI11_PARSE(app, argc, argv);
   if (realtime) options.lockstep = false;

@@ -44,6 +44,20 @@ bool ScaleBoardMass(double kg, mjModel* m, mjData* d, std::string* error) {
   return true;
 }
 
+// The plane's orientation is a compiled constant of the world body's geom: MuJoCo recomputes its frame from it at
+// every step, so setting it here is the same as writing the tilt into the scene file.
+bool TiltGround(double slope, mjModel* m, std::string* error) {
+  const int g = mj_name2id(m, mjOBJ_GEOM, "ground");
+  if (g < 0 || m->geom_type[g] != mjGEOM_PLANE || m->geom_bodyid[g] != 0) {
+    *error = "scene has no ground plane 'ground' in the world body";
+    return false;
+  }
+  mjtNum* q = m->geom_quat + 4 * g;
+  q[0] = std::cos(0.5 * slope), q[1] = std::sin(0.5 * slope), q[2] = q[3] = 0.0;
+  m->geom_pos[3 * g] = m->geom_pos[3 * g + 1] = m->geom_pos[3 * g + 2] = 0.0;
+  return true;
+}
+
 }  // namespace
 
 double BoardMass(const mjModel* m) {
@@ -69,6 +83,13 @@ bool ApplyModelVariation(const ModelVariation& v, mjModel* m, mjData* d, std::st
       return false;
     }
     if (!ScaleBoardMass(v.board_mass, m, d, error)) return false;
+  }
+  if (!std::isnan(v.slope)) {
+    if (!std::isfinite(v.slope) || std::fabs(v.slope) > 0.2) {
+      *error = "slope must be within +-0.2 rad";
+      return false;
+    }
+    if (!TiltGround(v.slope, m, error)) return false;
   }
   return true;
 }

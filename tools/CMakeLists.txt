@@ -7,7 +7,8 @@ target_link_libraries(pd_hold PRIVATE csb_pd_hold csb_lcm_util CLI11::CLI11)
 install(TARGETS pd_hold RUNTIME DESTINATION bin)
 
 if(TARGET controller AND TARGET sim_bridge AND TARGET estimator)
-  add_library(csb_scenario scenario/scenario.cc scenario/run_metrics.cc scenario/scenario_runner.cc)
+  add_library(csb_scenario scenario/scenario.cc scenario/run_metrics.cc scenario/scenario_runner.cc
+              scenario/speed_steps.cc)
   target_include_directories(csb_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
   target_link_libraries(csb_scenario PUBLIC csb_lcm_util csb_process csb_common csb_lcmtypes PRIVATE yaml-cpp)
 

@@ -38,18 +38,28 @@ qp:
   max_iterations: 60
 
 ride:
-  frequency: 6.0                # rad/s, w of the drive gait (about 1 Hz)
-  amplitude_max: 0.12           # rad, |a|: psi = a sin(w t), hip yaw = +-(c + a sin(w t))
+  frequency: 6.0                # rad/s, w of the drive gait at rest (about 1 Hz)
+  frequency_max: 6.0            # rad/s, w from frequency_full_speed up: thrust grows as w^2 at a given swing
+  frequency_full_speed: 0.8     # m/s
+  amplitude_max: 0.2            # rad, |a|, the speed loop's signed thrust command
+  rotor_amplitude_max: 0.2      # rad, pelvis yaw: psi = a_r sin(w t), a_r = min(|a|, this)
+  rotor_acceleration_max: 4.5   # rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads
+  stop_speed: 0.03              # m/s: asked for rest and this slow, the gait stops
+  stand_brake_speed: 0.1        # m/s: standing on a board rolling faster than this (pushed, or after a ride), or
+                                # without a fresh operator command: brake to stop_speed first
   offset_max: 0.16              # rad, |c|, steering offset
   offset_rate: 1.0              # rad/s, slew limit on c
   hip_yaw_limit: 0.3            # rad, |a| + |c| (joint range 0.39)
-  swing_acceleration_max: 0.3   # m/s^2: the front pad's swing of 2a turns the board by tan(2a) / 2l; at speed v
-                                # the feet carry v^2 tan(2a) / 2l sideways at the gait frequency, unleaned
+  swing_budget: 0.33            # the swinging pad's 2 a_p turns the board by tan(2 a_p) / 2l; at speed v the feet
+                                # carry v^2 tan(2 a_p) / 2l sideways at the gait frequency, unleaned: this share of
+                                # g min(foot_half_length / com_height, mu) (0.3 m/s^2 with the values here)
+  foot_half_length: 0.08        # m, half the toe-heel distance of a foot (models/cassie.xml: 0.16 m)
   amplitude_rate: 0.2           # rad/s, slew limit on a
   kv: 3.0                       # rad per m/s, eq. 19: a = -kv (v - v_d)
   ki_speed: 1.0                 # rad per m, integral of the speed error: no steady-state offset
-  k_heading: 0.3                # rad/rad, eq. 20
-  d_heading: 0.0                # rad s/rad
+  k_heading: 1.1                # 1/s: heading rate asked per rad of heading error (eq. 20 scheduled with speed)
+  d_heading: 0.0                # heading rate asked per rad/s of heading-rate error
+  steering_speed_min: 0.2       # m/s: slower than this, the steering inverts the yaw response of this speed
   k_lateral: 1.0                # rad/m, lateral error -> heading correction (eq. 17 in cascade)
   d_lateral: 0.5                # rad s/m
   lateral_heading_max: 0.4      # rad

@@ -1,5 +1,6 @@
 #include "csb/controller/controller_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,6 +10,10 @@
 #include "csb/yaml_file.h"
 
 namespace csb::controller {
+namespace {
+constexpr double kGravity = 9.81;  // m/s^2
+}  // namespace
+
 namespace {
 
 // Far more than the balance QP ever needs (tens); a larger value is a typo, not a setting.
@@ -113,16 +118,30 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   c.qp.max_iterations = r.Integer("qp.max_iterations", 1, kMaxQpIterations);
   RideSettings& ride = c.ride;
   ride.frequency = r.Number("ride.frequency", 0.1);
+  ride.frequency_max = r.Number("ride.frequency_max", ride.frequency);
+  ride.frequency_full_speed = r.Number("ride.frequency_full_speed", 0.05);
   ride.amplitude_max = r.Number("ride.amplitude_max", 0);
+  ride.rotor_amplitude_max = r.Number("ride.rotor_amplitude_max", 0);
+  ride.rotor_acceleration_max = r.Number("ride.rotor_acceleration_max", 0.01);
+  ride.stop_speed = r.Number("ride.stop_speed", 0.001);
+  ride.stand_brake_speed = r.Number("ride.stand_brake_speed", ride.stop_speed);
   ride.offset_max = r.Number("ride.offset_max", 0);
   ride.offset_rate = r.Number("ride.offset_rate", 0);
   ride.hip_yaw_limit = r.Number("ride.hip_yaw_limit", 0);
   ride.amplitude_rate = r.Number("ride.amplitude_rate", 0);
-  ride.swing_acceleration_max = r.Number("ride.swing_acceleration_max", 0.01);
+  // The swinging pad wiggles the board's path at the gait frequency, too fast to lean into: the feet carry the
+  // board's lateral acceleration with the CoM unleaned, so its share of the support polygon's half length over
+  // the CoM height (balance) or of mu (friction) bounds it.
+  const double swing_budget = r.Number("ride.swing_budget", 0.01);
+  if (swing_budget > 1.0) throw std::runtime_error(path + ": 'ride.swing_budget' is a fraction, at most 1");
+  const double foot_half_length = r.Number("ride.foot_half_length", 0.01);
+  ride.swing_acceleration_max =
+      swing_budget * kGravity * std::min(foot_half_length / c.target.com_height, c.contact.friction_coefficient);
   ride.kv = r.Number("ride.kv", 0);
   ride.ki_speed = r.Number("ride.ki_speed", 0);
   ride.k_heading = r.Number("ride.k_heading", 0);
   ride.d_heading = r.Number("ride.d_heading", 0);
+  ride.steering_speed_min = r.Number("ride.steering_speed_min", 0.01);
   ride.k_lateral = r.Number("ride.k_lateral", 0);
   ride.d_lateral = r.Number("ride.d_lateral", 0);
   ride.lateral_heading_max = r.Number("ride.lateral_heading_max", 0);

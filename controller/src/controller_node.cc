@@ -133,7 +133,8 @@ void ControllerNode::Tick(const robot_state_t& s, int64_t now_us) {
                                       : Eigen::Vector3d::Zero();
 
   const std::array<double, 2> hip_yaw = {s.joint_position[kLeftHipYaw], s.joint_position[kRightHipYaw]};
-  ride_.Update(s.utime, mode_ == operator_command_t::MODE_RIDE && have_board_, board_, hip_yaw, &ref_, &ride_debug_);
+  // The planner rides on a ride command and, asked to stand on a rolling board, brakes it to rest first.
+  ride_.Update(s.utime, have_board_, board_, hip_yaw, &ref_, &ride_debug_);
   const bool solved = balance_.Compute(state_, ref_, &out_);
   if (out_.qp_status == 1) status_.Increment(c_qp_fallback_);
   if (!solved) status_.Increment(c_qp_failed_);
@@ -174,6 +175,9 @@ void ControllerNode::Tick(const robot_state_t& s, int64_t now_us) {
   debug_.gait_offset = ride_debug_.offset;
   debug_.lean_angle = ride_debug_.lean;
   debug_.turn_curvature = ride_debug_.curvature;
+  debug_.gait_rotor_amplitude = ride_debug_.rotor_amplitude;
+  debug_.gait_pad_amplitude = ride_debug_.pad_amplitude;
+  debug_.gait_frequency = ride_debug_.frequency;
   debug_.qp_iterations = out_.qp_iterations;
   debug_.qp_status = static_cast<int8_t>(out_.qp_status);
   debug_.qp_solve_time_us = 0;

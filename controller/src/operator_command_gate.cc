@@ -44,7 +44,7 @@ OperatorVerdict CheckOperatorContent(const operator_command_t& c, const Operator
                             c.desired_lateral_rate};
   for (double v : numbers)
     if (!std::isfinite(v)) return OperatorVerdict::kNonFinite;
-  if (c.desired_speed < 0 || c.desired_speed > limits.max_speed || !Within(c.desired_heading, limits.max_abs_heading) ||
+  if (!Within(c.desired_speed, limits.max_speed) || !Within(c.desired_heading, limits.max_abs_heading) ||
       !Within(c.desired_heading_rate, limits.max_abs_heading_rate) ||
       !Within(c.desired_lateral, limits.max_abs_lateral) || !Within(c.desired_lateral_rate, limits.max_abs_lateral_rate))
     return OperatorVerdict::kOutOfRange;

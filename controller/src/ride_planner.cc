@@ -15,13 +15,20 @@ constexpr double kMaxPadSlip = 0.3;    // rad: beyond this the pad reading is no
 
 }  // namespace
 
-// No-slip limit of the gait amplitude: the front pad swings by 2a about the steering offset, which swings the
+// No-slip limit of the swinging pad's half swing: the pad swings by 2a about the steering offset, which swings the
 // curvature by tan(2a) / 2l and the feet's lateral acceleration by v^2 tan(2a) / 2l, at the gait frequency (too
-// fast to lean into). That must stay inside the friction budget left by the turn itself.
+// fast to lean into). That must stay inside the budget of swing_acceleration_max.
 double RidePlanner::NoSlipAmplitude(double speed) const {
   const double v2 = speed * speed;
   if (v2 < 1e-6) return s_.amplitude_max;
   return 0.5 * std::atan(2.0 * s_.half_axle_distance * s_.swing_acceleration_max / v2);
+}
+
+// Thrust of the drive gait grows as w^2 at a given swing (simplified model, docs/controller.md), while the swing's
+// lateral acceleration does not depend on w: at speed, where the swing is limited, the gait goes faster.
+double RidePlanner::Frequency(double speed) const {
+  const double ramp = std::min(1.0, std::fabs(speed) / s_.frequency_full_speed);
+  return s_.frequency + (s_.frequency_max - s_.frequency) * ramp;
 }
 
 // The board's heading (unwrapped), its lateral position and their references, each averaged over one period.
@@ -40,7 +47,7 @@ void RidePlanner::AverageOverCycle(const board_state_t& b, double dt) {
   theta_d_unwrapped_ += Wrap(theta_d - last_theta_d_);
   last_theta_d_ = theta_d;
   if (dt <= 0) return;
-  const int window = static_cast<int>(std::lround(2.0 * M_PI / s_.frequency / dt));
+  const int window = static_cast<int>(std::lround(2.0 * M_PI / Frequency(b.speed) / dt));
   heading_.Push(theta_unwrapped_, window, dt);
   heading_d_.Push(theta_d_unwrapped_, window, dt);
   lateral_.Push(b.x, window, dt);
@@ -63,14 +70,40 @@ double RidePlanner::Offset(const board_state_t& b, double dt, bool active) {
       heading_error += std::clamp(s_.k_lateral * e + s_.d_lateral * e_rate, -s_.lateral_heading_max,
                                   s_.lateral_heading_max);  // left of the path: turn right
     }
-    // Feedforward: the steering whose turn (front pad +c, back pad -c: kappa = tan(c) / l) has the desired rate.
-    const double rate_d = cmd_.desired_heading_rate;
-    const double c_ff = b.speed > 0.1 ? std::atan(s_.half_axle_distance * rate_d / b.speed) : 0.0;
-    c = c_ff - s_.k_heading * heading_error - s_.d_heading * rate_error;
+    // The steering turns the board at thetad = v tan(c) / l (front pad +c, back pad -c): the heading loop asks for
+    // a rate (the feed-forward plus eq. 20's correction) and inverts that response at the signed speed, so its
+    // bandwidth is the same at every speed and the loop turns the right way when the board rolls backwards.
+    const double rate = cmd_.desired_heading_rate - s_.k_heading * heading_error - s_.d_heading * rate_error;
+    const double v = b.speed >= 0 ? std::max(b.speed, s_.steering_speed_min) : std::min(b.speed, -s_.steering_speed_min);
+    c = std::atan(s_.half_axle_distance * rate / v);
   }
   c = std::clamp(c, -s_.offset_max, s_.offset_max);
   offset_ += std::clamp(c - offset_, -s_.offset_rate * dt, s_.offset_rate * dt);
   return offset_;
+}
+
+// The drive gait for a signed thrust command a. The rotor swings by |a| (up to its own limit), and one pad swings in
+// phase with it by 2 a_p: the front pad for forward thrust, the back pad for backward thrust (braking when rolling
+// forward). In the simplified model the swinging pad and the rotor in phase push the board towards that pad
+// whatever its speed, at a rate growing with a_r a_p w^2; a negative amplitude of the forward gait would be only
+// the same gait half a period later. The pad's half swing a_p is held to the no-slip limit, the rotor to the
+// hip-yaw range left by the steering; past the pad's limit the thrust keeps growing through the rotor.
+RidePlanner::Gait RidePlanner::ShapeGait(double a, double c, double speed, double w) const {
+  const double room = std::max(0.0, s_.hip_yaw_limit - std::fabs(c));
+  Gait g;
+  // The rotor's yaw reaction reaches the board through the feet's grip on the pads: its angular acceleration
+  // a_r w^2 is what the feet must hold without turning on the pads.
+  g.rotor = std::min({std::fabs(a), s_.rotor_amplitude_max, room, s_.rotor_acceleration_max / (w * w)});
+  // Hips: the swinging pad's leg turns by 2 a_p - a_r, the other leg by -a_r (its pad stays at the offset).
+  const double pad_max = std::max(0.0, std::min(NoSlipAmplitude(speed), 0.5 * (room + g.rotor)));
+  g.pad = std::clamp(a, -pad_max, pad_max);
+  const double swing = 2.0 * std::fabs(g.pad) - g.rotor;
+  if (a >= 0) {
+    g.front = swing, g.back = -g.rotor;
+  } else {
+    g.front = -g.rotor, g.back = swing;
+  }
+  return g;
 }
 
 void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, const std::array<double, 2>& hip_yaw,
@@ -78,31 +111,45 @@ void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, con
   const double dt = last_utime_ < 0 ? 0.0 : std::clamp((utime - last_utime_) * 1e-6, 0.0, 0.01);
   last_utime_ = utime;
   const bool fresh = have_cmd_ && (utime - cmd_.utime) * 1e-6 < s_.operator_timeout;
-  const bool active = riding && fresh && cmd_.mode == operator_command_t::MODE_RIDE;
+  const bool ride = riding && fresh && cmd_.mode == operator_command_t::MODE_RIDE;
+  // Asked to stand, or left without a fresh command, on a rolling board (after a ride, or pushed): brake to rest
+  // first, straight ahead, then stand. Hysteresis: braking starts above stand_brake_speed, ends below stop_speed.
+  if (ride || !riding) {
+    braking_to_rest_ = false;
+  } else if (std::fabs(b.speed) > s_.stand_brake_speed) {
+    braking_to_rest_ = true;
+  } else if (std::fabs(b.speed) < s_.stop_speed) {
+    braking_to_rest_ = false;
+  }
+  const bool active = ride;
+  const bool speed_loop = (ride && cmd_.speed_loop) || braking_to_rest_;
+  const double desired_speed = ride ? cmd_.desired_speed : 0.0;
 
   AverageOverCycle(b, dt);
   const double c = Offset(b, dt, active);  // inactive: back to straight at the slew rate
   double a_target = 0.0;
-  const double a_limit =
-      std::max(0.0, std::min({s_.amplitude_max, s_.hip_yaw_limit - std::fabs(c), NoSlipAmplitude(b.speed)}));
   // Without the speed loop the gait stops and the board coasts on its momentum; the steering goes on.
-  if (active && cmd_.speed_loop) {
+  if (speed_loop) {
     // Eq. 19 with an integral of the speed error: the proportional law alone settles below the command, where
-    // the gait's thrust balances the rolling losses. The integral only winds while the amplitude is not limited.
-    const double error = b.speed - cmd_.desired_speed;
+    // the gait's thrust balances the rolling losses. The integral only winds while the command is not limited.
+    const double error = b.speed - desired_speed;
     const double proportional = -s_.kv * error;
-    if (std::fabs(proportional + speed_integral_) < a_limit) speed_integral_ -= s_.ki_speed * error * dt;
+    if (std::fabs(proportional + speed_integral_) < s_.amplitude_max) speed_integral_ -= s_.ki_speed * error * dt;
     a_target = proportional + speed_integral_;
+    // Asked for rest and at rest: the gait stops (a dithering gait would only push the board about).
+    if (std::fabs(desired_speed) < 1e-3 && std::fabs(b.speed) < s_.stop_speed) a_target = speed_integral_ = 0.0;
   } else {
     speed_integral_ = 0.0;
   }
-  a_target = std::clamp(a_target, -a_limit, a_limit);
+  a_target = std::clamp(a_target, -s_.amplitude_max, s_.amplitude_max);
   amplitude_ += std::clamp(a_target - amplitude_, -s_.amplitude_rate * dt, s_.amplitude_rate * dt);
-  phase_ = std::fmod(phase_ + s_.frequency * dt, 2.0 * M_PI);
+  const double w = Frequency(b.speed);
+  phase_ = std::fmod(phase_ + w * dt, 2.0 * M_PI);
+  const Gait gait = ShapeGait(amplitude_, c, b.speed, w);
 
-  const double a = amplitude_, sn = std::sin(phase_), cs = std::cos(phase_), w = s_.frequency;
-  ref->psi = a * sn;
-  ref->psi_rate = a * w * cs;
+  const double sn = std::sin(phase_), cs = std::cos(phase_);
+  ref->psi = gait.rotor * sn;
+  ref->psi_rate = gait.rotor * w * cs;
   const int front = s_.front_pad_left_leg ? 0 : 1, back = 1 - front;
   // The pads follow the feet only while the feet do not turn on them. The board measures the pads, so the slip
   // of each foot (pad angle - psi - hip yaw) is known: the hip turns further by it, and the pad gets its angle.
@@ -112,10 +159,10 @@ void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, con
     const double slip = active ? phi[leg] - b.psi - hip_yaw[leg] : 0.0;
     pad_slip_[leg] += slip_alpha * (std::clamp(slip, -kMaxPadSlip, kMaxPadSlip) - pad_slip_[leg]);
   }
-  ref->hip_yaw[front] = std::clamp(c + a * sn - pad_slip_[front], -kHipYawRange, kHipYawRange);
-  ref->hip_yaw[back] = std::clamp(-c - a * sn - pad_slip_[back], -kHipYawRange, kHipYawRange);
-  ref->hip_yaw_rate[front] = a * w * cs;
-  ref->hip_yaw_rate[back] = -a * w * cs;
+  ref->hip_yaw[front] = std::clamp(c + gait.front * sn - pad_slip_[front], -kHipYawRange, kHipYawRange);
+  ref->hip_yaw[back] = std::clamp(-c + gait.back * sn - pad_slip_[back], -kHipYawRange, kHipYawRange);
+  ref->hip_yaw_rate[front] = gait.front * w * cs;
+  ref->hip_yaw_rate[back] = gait.back * w * cs;
 
   // Lean (eqs. 21-23): theta_l = atan(v^2 / (g R)), R from the pad angles (eq. 22). The measured pads swing by 2a
   // every cycle around the steering offset, and the measured turn lags the steering by the board's response, so
@@ -131,7 +178,10 @@ void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, con
   ref->lean = lean ? std::clamp(snakeboard::LeanAngle(b.speed, curvature, 9.81), -s_.lean_max, s_.lean_max) : 0.0;
 
   debug->phase = phase_;
-  debug->amplitude = a;
+  debug->amplitude = amplitude_;
+  debug->rotor_amplitude = gait.rotor;
+  debug->pad_amplitude = gait.pad;
+  debug->frequency = w;
   debug->offset = c;
   debug->lean = ref->lean;
   debug->curvature = curvature;

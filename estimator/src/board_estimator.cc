@@ -150,7 +150,8 @@ void BoardEstimator::Fill(BoardState* out) const {
   out->thetad = yaw_rate();
   out->phi_bd = pads_[kBackPad].rate();
   out->phi_fd = pads_[kFrontPad].rate();
-  out->speed = v.norm();
+  // Along the board's heading, forward (towards the front pad) positive: a board rolling back is slow, not fast.
+  out->speed = v.x() * std::cos(theta_) + v.y() * std::sin(theta_);
   out->distance_travelled = distance_;
   out->position_std = position_std();
 }

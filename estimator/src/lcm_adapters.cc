@@ -130,7 +130,7 @@ bool TruthToStates(const ground_truth_t& t, robot_state_t* robot, board_state_t*
   board->psid = qd[3];
   board->phi_bd = qd[4];
   board->phi_fd = qd[5];
-  board->speed = std::hypot(qd[0], qd[1]);
+  board->speed = qd[0] * std::cos(q[2]) + qd[1] * std::sin(q[2]);  // signed, along the heading
   if (!first) board->distance_travelled += std::hypot(q[0] - previous_x, q[1] - previous_y);
   board->position_std = 0.0;
   return true;

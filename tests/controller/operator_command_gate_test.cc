@@ -66,7 +66,7 @@ TEST(OperatorContent, AbsurdValuesAreRefused) {
   operator_command_t c = Ride(0);
   c.desired_speed = 1.6;
   EXPECT_EQ(Content(c), OperatorVerdict::kOutOfRange);
-  c.desired_speed = -0.1;
+  c.desired_speed = -1.6;
   EXPECT_EQ(Content(c), OperatorVerdict::kOutOfRange);
   c = Ride(0);
   c.desired_heading = 1e300;

@@ -54,19 +54,52 @@ class RidePlannerTest : public ::testing::Test {
   double max_offset_step_ = 0, max_joint_ = 0, turn_rate_ = 0;
 };
 
-TEST_F(RidePlannerTest, DriveGaitHasThePapersShapeWithinTheHipYawRange) {
-  cmd_.speed_loop = true;  // far below the desired speed: full amplitude
+TEST_F(RidePlannerTest, DriveGaitSwingsTheFrontPadInPhaseWithTheRotorWithinTheHipYawRange) {
+  cmd_.speed_loop = true;  // far below the desired speed: full thrust
   cmd_.desired_speed = 1.5;
   Run(3.0);
-  const double a = debug_.amplitude, c = debug_.offset, sn = std::sin(debug_.phase);
-  EXPECT_NEAR(a, settings_.amplitude_max, 1e-12);
-  EXPECT_NEAR(ref_.psi, a * sn, 1e-12);
+  const double c = debug_.offset, sn = std::sin(debug_.phase);
+  EXPECT_NEAR(debug_.amplitude, settings_.amplitude_max, 1e-12);
+  const double ar = debug_.rotor_amplitude, ap = debug_.pad_amplitude;
+  EXPECT_GT(ar, 0.1);
+  EXPECT_GT(ap, 0.1);
+  EXPECT_NEAR(ref_.psi, ar * sn, 1e-12);
   const int front = settings_.front_pad_left_leg ? 0 : 1;
-  EXPECT_NEAR(ref_.hip_yaw[front], c + a * sn, 1e-12);
-  EXPECT_NEAR(ref_.hip_yaw[1 - front], -c - a * sn, 1e-12);
-  // The pads follow the feet: phi_f = psi + q_f swings by 2a, phi_b = psi + q_b holds -c.
+  // The pads follow the feet: phi_f = psi + q_f swings by 2 a_p in phase with the rotor, phi_b = psi + q_b holds -c.
+  EXPECT_NEAR(ref_.psi + ref_.hip_yaw[front], c + 2 * ap * sn, 1e-12);
   EXPECT_NEAR(ref_.psi + ref_.hip_yaw[1 - front], -c, 1e-12);
   EXPECT_LE(max_joint_, settings_.hip_yaw_limit + 1e-12);
+}
+
+// Braking is not the forward gait half a period later: the back pad swings in phase with the rotor and the front
+// pad holds still, which pushes the board towards its back pad (common/snakeboard, tests/snakeboard).
+TEST_F(RidePlannerTest, BrakingGaitSwingsTheBackPadInPhaseWithTheRotor) {
+  cmd_.speed_loop = true;
+  cmd_.desired_speed = 0.0;
+  board_.speed = 0.6;
+  Run(3.0);
+  EXPECT_NEAR(debug_.amplitude, -settings_.amplitude_max, 1e-12);
+  const double c = debug_.offset, sn = std::sin(debug_.phase);
+  const double ar = debug_.rotor_amplitude, ap = debug_.pad_amplitude;
+  EXPECT_GT(ar, 0.1);
+  EXPECT_LT(ap, -0.05);
+  EXPECT_NEAR(ref_.psi, ar * sn, 1e-12);
+  const int front = settings_.front_pad_left_leg ? 0 : 1;
+  EXPECT_NEAR(ref_.psi + ref_.hip_yaw[front], c, 1e-12);
+  EXPECT_NEAR(ref_.psi + ref_.hip_yaw[1 - front], -c + 2 * std::fabs(ap) * sn, 1e-12);
+  EXPECT_LE(max_joint_, settings_.hip_yaw_limit + 1e-12);
+}
+
+TEST_F(RidePlannerTest, GaitIsFasterAtSpeed) {
+  cmd_.speed_loop = true;
+  cmd_.desired_speed = 1.0;
+  board_.speed = 0.0;
+  Run(0.5);
+  EXPECT_NEAR(debug_.frequency, settings_.frequency, 1e-12);
+  board_.speed = settings_.frequency_full_speed;
+  Run(0.5);
+  EXPECT_NEAR(debug_.frequency, settings_.frequency_max, 1e-12);
+  EXPECT_GT(settings_.frequency_max, settings_.frequency);
 }
 
 TEST_F(RidePlannerTest, SpeedLoopDrivesWhenSlowAndBrakesWhenFast) {
@@ -98,7 +131,25 @@ TEST_F(RidePlannerTest, TurnFeedforwardSteersBeforeAnyHeadingError) {
   Run(2.0);
   const double expected = std::atan(settings_.half_axle_distance * 0.2 / board_.speed);
   // Within what the 20 ms steps of the operator's heading leave as error: 0.2 rad/s x 10 ms on average.
-  EXPECT_NEAR(debug_.offset, expected, settings_.k_heading * 0.2 * 0.02);
+  EXPECT_NEAR(debug_.offset, expected,
+              std::atan(settings_.half_axle_distance * settings_.k_heading * 0.2 * 0.02 / board_.speed));
+}
+
+// The board turns at v tan(c) / l: the same heading error asks for half the steering at twice the speed, and for
+// the opposite steering when the board rolls backwards.
+TEST_F(RidePlannerTest, HeadingLoopIsScheduledWithTheSignedSpeed) {
+  cmd_.heading_loop = true;
+  board_.theta = M_PI / 2 + 0.1;
+  board_.speed = 0.5;
+  Run(2.0);
+  const double at_half = debug_.offset;
+  ASSERT_LT(at_half, -0.01);
+  board_.speed = 1.0;
+  Run(2.0);
+  EXPECT_NEAR(std::tan(debug_.offset), 0.5 * std::tan(at_half), 1e-6);
+  board_.speed = -0.5;
+  Run(2.0);
+  EXPECT_NEAR(debug_.offset, -at_half, 1e-6);
 }
 
 TEST_F(RidePlannerTest, LateralLoopSteersBackTowardsThePath) {
@@ -120,7 +171,7 @@ TEST_F(RidePlannerTest, SpeedIntegralRemovesTheSteadyOffsetWithoutWindingUp) {
   EXPECT_NEAR(debug_.amplitude, settings_.amplitude_max, 1e-9);  // the integral has pushed it to the limit
   // Saturated for 20 s, the integral did not wind past the limit: above the command the gait brakes at once.
   board_.speed = 0.6;
-  Run(1.0);
+  Run(2 * settings_.amplitude_max / settings_.amplitude_rate);
   EXPECT_LT(debug_.amplitude, 0.0);
 }
 
@@ -140,7 +191,7 @@ TEST_F(RidePlannerTest, NoSlipLimitShrinksTheGaitAtSpeed) {
   board_.speed = board_.yd = 1.2;
   Run(3.0);
   // The front pad's swing of 2a carries the feet sideways by v^2 tan(2a) / 2l: held at the configured budget.
-  const double a = std::fabs(debug_.amplitude);
+  const double a = std::fabs(debug_.pad_amplitude);
   EXPECT_LT(a, settings_.amplitude_max);
   const double swing = 1.2 * 1.2 * std::tan(2 * a) / (2 * settings_.half_axle_distance);
   EXPECT_NEAR(swing, settings_.swing_acceleration_max, 1e-6);
@@ -171,26 +222,57 @@ TEST_F(RidePlannerTest, FeetSlippingOnThePadsAreTurnedOutByTheHips) {
   board_.phi_f = 0.1;
   board_.phi_b = 0.0;
   Run(10 * settings_.pad_slip_tau);
-  const double a = debug_.amplitude, c = debug_.offset, sn = std::sin(debug_.phase);
-  EXPECT_NEAR(ref_.hip_yaw[front], c + a * sn - 0.1, 1e-3);
-  EXPECT_NEAR(ref_.hip_yaw[1 - front], -c - a * sn, 1e-9);
+  const double ar = debug_.rotor_amplitude, ap = debug_.pad_amplitude, c = debug_.offset, sn = std::sin(debug_.phase);
+  EXPECT_NEAR(ref_.hip_yaw[front], c + (2 * ap - ar) * sn - 0.1, 1e-3);
+  EXPECT_NEAR(ref_.hip_yaw[1 - front], -c - ar * sn, 1e-9);
 }
 
-TEST_F(RidePlannerTest, QuietOperatorBringsTheGaitToRestAndTheSteeringStraight) {
+// No command for longer than the operator timeout on a rolling board: it brakes straight ahead to rest, then the
+// gait stops.
+TEST_F(RidePlannerTest, QuietOperatorBrakesToRestAndStraightensTheSteering) {
   cmd_.speed_loop = true;
   cmd_.desired_speed = 1.5;
   cmd_.heading_loop = true;
   board_.theta = M_PI / 2 - 0.5;
   Run(2.0);
-  ASSERT_GT(std::fabs(debug_.amplitude), 0.1);
-  ASSERT_GT(std::fabs(debug_.offset), 0.1);
-  // No command for longer than the operator timeout: the amplitude and the offset go to zero at their slew rates.
-  const double to_rest = std::max(settings_.amplitude_max / settings_.amplitude_rate,
+  ASSERT_GT(debug_.amplitude, 0.1);
+  ASSERT_GT(std::fabs(debug_.offset), 0.05);
+  const double to_rest = std::max(2 * settings_.amplitude_max / settings_.amplitude_rate,
                                   settings_.offset_max / settings_.offset_rate);
   Run(settings_.operator_timeout + to_rest + 0.1, false);
-  EXPECT_NEAR(debug_.amplitude, 0.0, 1e-9);
+  EXPECT_LT(debug_.amplitude, -0.1);  // still rolling at 0.5 m/s: braking
   EXPECT_NEAR(debug_.offset, 0.0, 1e-9);
   EXPECT_EQ(ref_.lean, 0.0);
+  board_.speed = board_.yd = 0.0;  // at rest
+  Run(settings_.amplitude_max / settings_.amplitude_rate + 0.1, false);
+  EXPECT_NEAR(debug_.amplitude, 0.0, 1e-9);
+  board_.speed = board_.yd = 0.05;  // creeping below the braking threshold: no gait
+  Run(1.0, false);
+  EXPECT_NEAR(debug_.amplitude, 0.0, 1e-9);
+  board_.speed = board_.yd = 0.3;  // pushed into rolling: it brakes again
+  Run(1.0, false);
+  EXPECT_LT(debug_.amplitude, -0.1);
+}
+
+TEST_F(RidePlannerTest, StandOnARollingBoardBrakesToRestFirst) {
+  cmd_.speed_loop = true;
+  cmd_.desired_speed = 0.5;
+  Run(2.0);
+  cmd_.mode = operator_command_t::MODE_STAND;
+  board_.speed = board_.yd = 0.6;
+  Run(2.0);
+  EXPECT_LT(debug_.amplitude, -0.1);
+  board_.speed = board_.yd = 0.01;
+  Run(settings_.amplitude_max / settings_.amplitude_rate + 0.1);
+  EXPECT_NEAR(debug_.amplitude, 0.0, 1e-9);
+}
+
+TEST_F(RidePlannerTest, AskedForRestAndAtRestTheGaitStops) {
+  cmd_.speed_loop = true;
+  cmd_.desired_speed = 0.0;
+  board_.speed = board_.yd = 0.01;
+  Run(2.0);
+  EXPECT_NEAR(debug_.amplitude, 0.0, 1e-9);
 }
 
 }  // namespace

@@ -32,8 +32,20 @@ TEST(LcmAdapters, TruthBecomesStates) {
   EXPECT_EQ(b.utime, 1000);
   EXPECT_NEAR(b.x, 1.0, 1e-12);
   EXPECT_NEAR(b.theta, 0.5, 1e-12);
-  EXPECT_NEAR(b.speed, 0.5, 1e-12);
+  // Signed, along the heading 0.5 rad: 0.3 cos 0.5 + 0.4 sin 0.5.
+  EXPECT_NEAR(b.speed, 0.3 * std::cos(0.5) + 0.4 * std::sin(0.5), 1e-12);
   EXPECT_NEAR(r.pelvis_orientation[0], 1.0, 1e-12);
+}
+
+TEST(LcmAdapters, BoardRollingBackwardsHasNegativeSpeed) {
+  ground_truth_t t = MakeTruth();
+  t.board_planar[2] = M_PI / 2;  // heading along +y, rolling towards -y
+  t.board_planar_rate[0] = 0.0;
+  t.board_planar_rate[1] = -0.4;
+  robot_state_t r{};
+  board_state_t b{};
+  ASSERT_TRUE(TruthToStates(t, &r, &b));
+  EXPECT_NEAR(b.speed, -0.4, 1e-12);
 }
 
 TEST(LcmAdapters, TruthWithWrongArraySizesIsRefused) {

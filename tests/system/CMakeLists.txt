@@ -9,6 +9,20 @@ if(TARGET scenario)
     add_test(NAME system.${case} COMMAND ${CSB_NETNS} $<TARGET_FILE:test_scenarios> --gtest_filter=System.${case})
     set_tests_properties(system.${case} PROPERTIES TIMEOUT 900)
   endforeach()
+
+  add_executable(test_riding_envelope test_riding_envelope.cc)
+  target_compile_definitions(test_riding_envelope PRIVATE CSB_SCENARIO="$<TARGET_FILE:scenario>")
+  target_link_libraries(test_riding_envelope PRIVATE csb_process yaml-cpp GTest::gtest_main)
+  add_dependencies(test_riding_envelope scenario)
+  foreach(case ReachesAndHoldsOneMetrePerSecondFromRest RisesToHalfAMetrePerSecondWithinTenSeconds
+               BrakesFromOneToPointThreeWithinEightSeconds FollowsASpeedProfileToRest StopComesToRestAndStays
+               SinusoidFromOneMetrePerSecondWithLeanStaysInsideTheCone
+               SinusoidFromOneMetrePerSecondWithoutLeanReachesTheCone CircleAtPointEightHoldsTheHeading
+               HoldsPointThreeUpOneDegree HoldsPointFiveDownOneDegree RidesOutAPushAtHalfAMetrePerSecond)
+    add_test(NAME system.envelope.${case} COMMAND ${CSB_NETNS} $<TARGET_FILE:test_riding_envelope>
+             --gtest_filter=RidingEnvelope.${case})
+    set_tests_properties(system.envelope.${case} PROPERTIES TIMEOUT 900)
+  endforeach()
 endif()
 
 if(TARGET csb_controller AND TARGET csb_sim_bridge)

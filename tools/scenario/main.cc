@@ -1,7 +1,9 @@
 // scenario: runs one of the paper's scenarios as a simulation-in-the-loop and writes its report directory.
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -17,14 +19,25 @@ int main(int argc, char** argv) {
   o.controller_config = CSB_CONTROLLER_CONFIG;
   o.plot_script = CSB_PLOT_SCRIPT;
   o.out_dir = "reports/scenario";
-  double duration = -1, speed = -1, initial_speed = -1, mu = -1;
+  double duration = -1, speed = NAN, initial_speed = NAN, mu = -1;
   bool no_lean = false, no_noise = false, no_plots = false, no_log = false;
   uint64_t seed = 1;
   app.add_option("name", name, "scenario")->check(CLI::IsMember(csb::scenario::ScenarioNames()));
   app.add_option("--out", o.out_dir, "report directory");
   app.add_option("--duration", duration, "simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
-  app.add_option("--speed", speed, "desired speed, m/s")->check(CLI::Range(0.0, 1.5));
-  app.add_option("--initial-speed", initial_speed, "initial speed, m/s")->check(CLI::Range(0.0, 1.5));
+  app.add_option("--speed", speed, "desired speed, m/s, signed along the board's heading")
+      ->check(CLI::Range(-1.5, 1.5));
+  app.add_option("--initial-speed", initial_speed, "initial speed, m/s, signed")->check(CLI::Range(-1.5, 1.5));
+  std::string profile;
+  app.add_option("--speed-profile", profile, "piecewise-constant desired speed T1:V1,T2:V2,... (s:m/s)");
+  std::vector<double> push;
+  app.add_option("--push", push, "a push on the pelvis: START_S,DURATION_S,FORCE_N along world y (Cassie's lateral, "
+                                 "the board's initial axis)")
+      ->delimiter(',')
+      ->expected(3);
+  double slope = NAN;
+  app.add_option("--slope", slope, "ground slope, rad; positive: uphill in the direction of travel")
+      ->check(CLI::Range(-0.2, 0.2));
   app.add_option("--mu", mu, "friction coefficient of the feet on the pads")->check(CLI::Range(0.05, 2.0));
   double board_mass = -1;
   app.add_option("--board-mass", board_mass, "simulated board mass, kg (scene: 3.3)")->check(CLI::Range(0.1, 50.0));
@@ -53,8 +66,24 @@ int main(int argc, char** argv) {
 
   csb::scenario::ScenarioSpec spec = csb::scenario::NamedScenario(name);
   if (duration > 0) spec.duration_s = duration;
-  if (speed >= 0) spec.desired_speed = speed;
-  if (initial_speed >= 0) spec.initial_speed = initial_speed;
+  if (!std::isnan(speed)) spec.desired_speed = speed;
+  if (!std::isnan(initial_speed)) spec.initial_speed = initial_speed;
+  if (!std::isnan(slope)) spec.slope = slope;
+  if (!push.empty()) {
+    if (!(push[0] >= 0 && push[1] > 0 && std::isfinite(push[2]))) {
+      std::fprintf(stderr, "scenario: --push: START >= 0, DURATION > 0 and a finite force\n");
+      return 2;
+    }
+    spec.push_start_s = push[0], spec.push_duration_s = push[1], spec.push_force_y = push[2];
+  }
+  if (!profile.empty()) {
+    try {
+      spec.speed_profile = csb::scenario::ParseSpeedProfile(profile);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "scenario: --speed-profile: %s\n", e.what());
+      return 2;
+    }
+  }
   if (mu > 0) spec.friction_coefficient = mu;
   if (board_mass > 0) spec.board_mass = board_mass;
   if (no_lean) spec.lean = false;

@@ -68,20 +68,27 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
   const double time = t.utime * 1e-6;
   m_.sim_time_s = time;
   const double x = t.board_planar[0], y = t.board_planar[1], theta = t.board_planar[2];
-  const double speed = std::hypot(t.board_planar_rate[0], t.board_planar_rate[1]);
+  // Signed, along the board's heading: a board rolling backwards is slow, not fast.
+  const double speed = t.board_planar_rate[0] * std::cos(theta) + t.board_planar_rate[1] * std::sin(theta);
   const double z = t.pelvis_position[2], tilt = Tilt(t.pelvis_orientation);
-  if (!m_.fell && (z < m_.pelvis_z0 - 0.3 || tilt > 0.7)) {
+  // Judged on the pelvis above the board, not above the world's origin: on a slope the ground itself falls away.
+  const double height_above_board = z - t.board_position[2];
+  if (!started_height_) started_height_ = true, height_above_board0_ = height_above_board;
+  if (!m_.fell && (height_above_board < height_above_board0_ - 0.3 || tilt > 0.7)) {
     m_.fell = true;
     m_.fall_time_s = time;
   }
-  m_.pelvis_height_error_max = std::max(m_.pelvis_height_error_max, std::fabs(z - m_.pelvis_z0));
+  m_.pelvis_height_error_max =
+      std::max(m_.pelvis_height_error_max, std::fabs(height_above_board - height_above_board0_));
   m_.board_displacement_max = std::max(m_.board_displacement_max, std::hypot(x - x0_, y - y0_));
   m_.lateral_drift_max = std::max(m_.lateral_drift_max, std::fabs(x - x0_));
 
   const bool riding = spec_.name != "stand" && spec_.name != "push";
   if (riding) {
+    const double desired = DesiredSpeed(spec_, time);
+    if (!m_.fell) speed_steps_.Add(time, speed, desired);
     if (m_.rise_time_s < 0 && speed >= 0.9 * spec_.desired_speed) m_.rise_time_s = time;
-    const double e = speed - spec_.desired_speed;
+    const double e = speed - desired;
     if (m_.rise_time_s >= 0) speed_sq_after_rise_ += e * e, ++n_after_rise_;
     if (time >= spec_.duration_s - 10.0) speed_sq_last10_ += e * e, speed_sum_last10_ += speed, ++n_last10_;
   }
@@ -146,7 +153,7 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
   if (csv_) {
     std::fprintf(csv_, "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", time, x,
                  y, theta, t.board_planar[3], t.board_planar[4], t.board_planar[5], speed,
-                 riding ? spec_.desired_speed : 0.0, heading_d, x_d, z, tilt, board_est_.x, board_est_.y,
+                 riding ? DesiredSpeed(spec_, time) : 0.0, heading_d, x_d, z, tilt, board_est_.x, board_est_.y,
                  board_est_.theta, board_est_.speed);
     for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", fr_true[i]);
     for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", debug_.friction_ratio[i]);
@@ -233,6 +240,8 @@ std::string MetricsAccumulator::ToJson() const {
   o << "  \"estimator_pelvis_velocity_max_error\": " << m_.estimator_pelvis_velocity_max_error << ",\n";
   o << "  \"estimator_pelvis_orientation_rms_error\": " << m_.estimator_pelvis_orientation_rms_error << ",\n";
   o << "  \"missed_deadlines\": " << m_.missed_deadlines << ",\n";
+  o << "  \"slope\": " << spec_.slope << ",\n";
+  o << "  \"speed_steps\": " << speed_steps_.ToJson() << ",\n";
   o << "  \"process_counters\": {";
   const char* process_sep = "";
   for (const auto& [process, counters] : m_.process_counters) {

@@ -17,6 +17,7 @@
 #include <csb/robot_state_t.hpp>
 
 #include "scenario.h"
+#include "speed_steps.h"
 
 namespace csb::scenario {
 
@@ -91,6 +92,9 @@ class MetricsAccumulator {
   double est_heading_sq_ = 0, est_speed_sq_ = 0;
   int n_est_ = 0;
   FILE* csv_ = nullptr;
+  SpeedStepTracker speed_steps_{0.05};  // m/s band around each desired speed
+  bool started_height_ = false;
+  double height_above_board0_ = 0;
 };
 
 }  // namespace csb::scenario

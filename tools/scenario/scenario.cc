@@ -1,12 +1,14 @@
 #include "scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace csb::scenario {
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names = {"stand", "push", "velocity", "circle", "sinusoid", "obstacles"};
+  static const std::vector<std::string> names = {"stand",  "push",   "velocity", "stop",
+                                                   "incline", "circle", "sinusoid", "obstacles"};
   return names;
 }
 
@@ -24,6 +26,14 @@ ScenarioSpec NamedScenario(const std::string& name) {
   } else if (name == "velocity") {
     s.duration_s = 30.0;
     s.desired_speed = 0.5;
+  } else if (name == "stop") {
+    s.duration_s = 30.0;
+    s.desired_speed = 0.5;
+    s.speed_profile = {{15.0, 0.0}};  // ride at 0.5 m/s, then come to rest and stay there
+  } else if (name == "incline") {
+    s.duration_s = 30.0;
+    s.desired_speed = 0.3;
+    s.slope = 0.0175;  // 1 degree, uphill along the initial heading
   } else if (name == "circle") {
     s.duration_s = 40.0;
     s.desired_speed = 0.5;
@@ -41,6 +51,39 @@ ScenarioSpec NamedScenario(const std::string& name) {
     throw std::invalid_argument("unknown scenario '" + name + "'");
   }
   return s;
+}
+
+double DesiredSpeed(const ScenarioSpec& s, double t) {
+  double v = s.desired_speed;
+  for (const auto& [from, speed] : s.speed_profile)
+    if (t >= from) v = speed;
+  return v;
+}
+
+std::vector<std::pair<double, double>> ParseSpeedProfile(const std::string& text) {
+  std::vector<std::pair<double, double>> profile;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    const size_t colon = item.find(':');
+    size_t used_t = 0, used_v = 0;
+    double t = NAN, v = NAN;
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("");
+      t = std::stod(item.substr(0, colon), &used_t);
+      v = std::stod(item.substr(colon + 1), &used_v);
+    } catch (const std::exception&) {
+      throw std::invalid_argument("speed profile entry '" + item + "' is not TIME:SPEED");
+    }
+    if (used_t != colon || used_v != item.size() - colon - 1 || !std::isfinite(t) || !std::isfinite(v))
+      throw std::invalid_argument("speed profile entry '" + item + "' is not TIME:SPEED");
+    if (t < 0 || (!profile.empty() && t <= profile.back().first))
+      throw std::invalid_argument("speed profile times must be >= 0 and increasing (at '" + item + "')");
+    profile.emplace_back(t, v);
+    start = comma + 1;
+  }
+  return profile;
 }
 
 double DesiredHeading(const ScenarioSpec& s, double t, double* rate) {
@@ -81,12 +124,12 @@ operator_command_t OperatorCommandAt(const ScenarioSpec& s, double t, const boar
   c.mode = operator_command_t::MODE_RIDE;
   // The sinusoid (paper V-C) is ridden from its initial speed with the turning controller alone: no drive gait.
   c.speed_loop = s.name != "sinusoid";
-  c.desired_speed = s.desired_speed;
+  c.desired_speed = DesiredSpeed(s, t);
   double heading_rate = 0.0;
   c.desired_heading = DesiredHeading(s, t, &heading_rate);
   c.desired_heading_rate = heading_rate;
   c.heading_loop = s.name == "circle" || s.name == "sinusoid";
-  c.lateral_loop = s.name == "velocity" || s.name == "obstacles";
+  c.lateral_loop = s.name == "velocity" || s.name == "stop" || s.name == "incline" || s.name == "obstacles";
   double slope = 0.0, curvature = 0.0;
   c.desired_lateral = DesiredLateral(s, board.y, &slope, &curvature);
   c.desired_lateral_rate = slope * board.yd;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <csb/board_state_t.hpp>
@@ -15,10 +16,14 @@ struct Obstacle {
 };
 
 struct ScenarioSpec {
-  std::string name;             // stand, velocity, circle, sinusoid, obstacles
+  std::string name;             // stand, push, velocity, stop, incline, circle, sinusoid, obstacles
   std::string scene;            // file name in models/
   double duration_s = 20.0;
-  double desired_speed = 0.5;   // m/s
+  double desired_speed = 0.5;   // m/s, signed along the board's heading
+  // Piecewise-constant desired speed: (from time s, speed m/s), times increasing; before the first entry the speed
+  // is desired_speed. Empty: desired_speed throughout.
+  std::vector<std::pair<double, double>> speed_profile;
+  double slope = 0.0;           // rad, ground tilt about world x; positive: uphill along the initial heading (+y)
   double initial_speed = 0.0;   // m/s along the board axis at t = 0
   double board_mass = -1;       // kg, the simulated board; <= 0: as in the scene (3.3 kg)
   double turn_start_s = 15.0;   // circle: straight run before the turn
@@ -36,6 +41,11 @@ struct ScenarioSpec {
 // The named scenario with the paper's parameters; throws std::invalid_argument for an unknown name.
 ScenarioSpec NamedScenario(const std::string& name);
 const std::vector<std::string>& ScenarioNames();
+
+// Desired speed at time t (m/s, signed): the profile's entry in force, else desired_speed.
+double DesiredSpeed(const ScenarioSpec& s, double t);
+// Parses "T1:V1,T2:V2,..." (times increasing, finite); throws std::invalid_argument with the reason.
+std::vector<std::pair<double, double>> ParseSpeedProfile(const std::string& text);
 
 // Desired heading at time t (rad, world).
 double DesiredHeading(const ScenarioSpec& s, double t, double* rate);

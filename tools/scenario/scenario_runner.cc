@@ -172,6 +172,7 @@ int RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetrics* ou
   // The feet meet the pads with the scenario's friction in the simulation too, not only in the controller.
   sim.insert(sim.end(), {"--pad-friction", Fmt(spec.friction_coefficient)});
   if (spec.board_mass > 0) sim.insert(sim.end(), {"--board-mass", Fmt(spec.board_mass)});
+  if (spec.slope != 0.0) sim.insert(sim.end(), {"--slope", Fmt(spec.slope)});
   if (spec.initial_speed != 0.0) sim.insert(sim.end(), {"--initial-speed", Fmt(spec.initial_speed)});
   if (spec.push_start_s >= 0)
     sim.insert(sim.end(), {"--push", Fmt(spec.push_start_s) + "," + Fmt(spec.push_duration_s) + ",0," +

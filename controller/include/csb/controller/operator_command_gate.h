@@ -33,7 +33,7 @@ double MicrosBetween(int64_t from, int64_t to);
 // What a command may ask for. The speed bound is the riding envelope of the paper's scenarios; the others only
 // catch absurd values (a heading of 1e4 rad is hours of turning in the circle scenario).
 struct OperatorLimits {
-  double max_speed = 1.5;            // m/s, desired_speed in [0, max_speed]
+  double max_speed = 1.5;            // m/s, |desired_speed| (signed: backwards riding and braking)
   double max_abs_heading = 1e4;      // rad
   double max_abs_heading_rate = 10;  // rad/s
   double max_abs_lateral = 1e4;      // m

@@ -2,11 +2,14 @@
 // yaw joints and the pelvis yaw (rotor), the speed loop (eq. 19), the heading loop (eq. 20), the lateral X-Y loop
 // (eq. 17, here as a cascade onto the heading loop) and the lean into turns (eqs. 21-24).
 //
-// Gait, with the front-pad leg f and the back-pad leg b (the pads follow the feet: phi = psi + hip yaw):
-//   psi_d = a sin(w t),   q_f = c + a sin(w t),   q_b = -c - a sin(w t)
-// so phi_f = c + 2 a sin(w t) and phi_b = -c: the rotor in phase with the front pad drives the board forward
-// (simplified model: common/snakeboard), and the offset c steers (front pad +c, back pad -c turns left).
-// Amplitudes are limited so that |a| + |c| stays inside the hip-yaw range.
+// Gait, with the front-pad leg f and the back-pad leg b (the pads follow the feet: phi = psi + hip yaw), for a signed
+// thrust command a from the speed loop:
+//   forward (a > 0):  psi_d = a_r sin(w t),  phi_f = c + 2 a_p sin(w t),  phi_b = -c
+//   backward (a < 0): psi_d = a_r sin(w t),  phi_f = c,                   phi_b = -c + 2 |a_p| sin(w t)
+// The rotor in phase with a swinging pad pushes the board towards that pad (simplified model: common/snakeboard),
+// so the backward gait brakes a board rolling forward. a_r = min(|a|, rotor limit), a_p = a within the no-slip
+// limit; w rises with speed. The offset c steers (front pad +c, back pad -c turns left). Amplitudes are limited so
+// that every hip stays inside its range.
 #pragma once
 
 #include <csb/board_state_t.hpp>
@@ -23,6 +26,7 @@ namespace csb::controller {
 
 struct RideDebug {
   double phase = 0, amplitude = 0, offset = 0, lean = 0, curvature = 0;
+  double rotor_amplitude = 0, pad_amplitude = 0, frequency = 0;
 };
 
 class RidePlanner {
@@ -36,7 +40,13 @@ class RidePlanner {
 
  private:
   double Offset(const board_state_t& board, double dt, bool active);
+  // Amplitudes of one gait: rotor, the swinging pad's half swing (signed), and the two hips' swings.
+  struct Gait {
+    double rotor = 0, pad = 0, front = 0, back = 0;
+  };
+  Gait ShapeGait(double a, double c, double speed, double w) const;
   double NoSlipAmplitude(double speed) const;
+  double Frequency(double speed) const;
   void AverageOverCycle(const board_state_t& board, double dt);
 
   RideSettings s_;
@@ -50,6 +60,7 @@ class RidePlanner {
   CycleAverage heading_, heading_d_, lateral_, lateral_d_;
   double last_theta_ = 0, theta_unwrapped_ = 0, last_theta_d_ = 0, theta_d_unwrapped_ = 0;
   bool have_heading_ = false;
+  bool braking_to_rest_ = false;  // asked to stand (or no fresh command) on a rolling board: braking first
 };
 
 }  // namespace csb::controller

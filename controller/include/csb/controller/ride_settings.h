@@ -4,16 +4,26 @@
 namespace csb::controller {
 
 struct RideSettings {
-  double frequency;          // w, rad/s
-  double amplitude_max;      // rad, |a|
+  double frequency;          // w at rest, rad/s
+  double frequency_max;      // w at and above frequency_full_speed, rad/s: thrust grows as w^2 at a given swing
+  double frequency_full_speed;  // m/s, |v| from which w = frequency_max (linear in |v| below)
+  double amplitude_max;      // rad, |a|, the speed loop's thrust command
+  double rotor_amplitude_max;  // rad, pelvis-yaw (rotor) amplitude
+  double rotor_acceleration_max;  // rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads
+  double stop_speed;         // m/s: asked for rest and slower than this, the gait stops
+  double stand_brake_speed;  // m/s: standing (or without a fresh command) on a board faster than this: brake
   double offset_max;         // rad, |c|
   double offset_rate;        // rad/s, slew limit on c
   double hip_yaw_limit;      // rad, |a| + |c| <= this
   double amplitude_rate;     // rad/s, slew limit on a
-  double swing_acceleration_max;  // m/s^2, lateral acceleration of the front pad's swing (no-slip limit on a)
+  double swing_acceleration_max;  // m/s^2, lateral acceleration of the swinging pad (no-slip limit on its swing),
+                                  // derived: swing_budget of the balance budget g * foot_half_length / com_height
+                                  // or of the friction budget g * mu, whichever is smaller
   double kv;                 // rad per m/s, speed loop
   double ki_speed;           // rad per m, integral of the speed error (0: eq. 19 as printed)
-  double k_heading, d_heading;     // rad/rad, rad s/rad
+  double k_heading;          // 1/s: heading rate asked per rad of heading error (eq. 20 scheduled with speed)
+  double d_heading;          // heading rate asked per rad/s of heading-rate error
+  double steering_speed_min; // m/s: below this the steering inverts the yaw response of this speed
   double k_lateral, d_lateral;     // rad/m, rad s/m: heading correction per lateral error
   double lateral_heading_max;      // rad, largest heading correction of the lateral loop
   double lean_max;           // rad
