@@ -39,11 +39,15 @@ qp:
 
 ride:
   frequency: 6.0                # rad/s, w of the drive gait at rest (about 1 Hz)
-  frequency_max: 6.0            # rad/s, w from frequency_full_speed up: thrust grows as w^2 at a given swing
+  frequency_max: 10.0           # rad/s, w from frequency_full_speed up: thrust grows as w^2 at a given swing
   frequency_full_speed: 0.8     # m/s
   amplitude_max: 0.2            # rad, |a|, the speed loop's signed thrust command
   rotor_amplitude_max: 0.2      # rad, pelvis yaw: psi = a_r sin(w t), a_r = min(|a|, this)
-  rotor_acceleration_max: 4.5   # rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads
+  pad_amplitude_max: 0.13       # rad, a_p: the swinging pad turns by 2 a_p about the offset
+  board_yaw_per_rotor: 0.8      # the board's heading rocks by this times the rotor's swing (the rider's yaw inertia
+                                # is the larger): at speed v it sways the path sideways at v w 0.8 a_r, held to the
+                                # pad's swing budget
+  rotor_acceleration_max: 8     # rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads
   stop_speed: 0.03              # m/s: asked for rest and this slow, the gait stops
   stand_brake_speed: 0.1        # m/s: standing on a board rolling faster than this (pushed, or after a ride), or
                                 # without a fresh operator command: brake to stop_speed first
@@ -60,8 +64,8 @@ ride:
   k_heading: 1.1                # 1/s: heading rate asked per rad of heading error (eq. 20 scheduled with speed)
   d_heading: 0.0                # heading rate asked per rad/s of heading-rate error
   steering_speed_min: 0.2       # m/s: slower than this, the steering inverts the yaw response of this speed
-  k_lateral: 1.0                # rad/m, lateral error -> heading correction (eq. 17 in cascade)
-  d_lateral: 0.5                # rad s/m
+  k_lateral: 0.5                # 1/s: lateral error -> heading correction k e / v (eq. 17 in cascade, scheduled)
+  d_lateral: 0.25               # lateral rate -> heading correction d e_rate / v
   lateral_heading_max: 0.4      # rad
   lean_max: 0.25                # rad
   pad_slip_tau: 0.2             # s, the feet's measured yaw slip on the pads, low-passed, is turned out by the hips

@@ -123,6 +123,8 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   ride.amplitude_max = r.Number("ride.amplitude_max", 0);
   ride.rotor_amplitude_max = r.Number("ride.rotor_amplitude_max", 0);
   ride.rotor_acceleration_max = r.Number("ride.rotor_acceleration_max", 0.01);
+  ride.pad_amplitude_max = r.Number("ride.pad_amplitude_max", 0);
+  ride.board_yaw_per_rotor = r.Number("ride.board_yaw_per_rotor", 0.01);
   ride.stop_speed = r.Number("ride.stop_speed", 0.001);
   ride.stand_brake_speed = r.Number("ride.stand_brake_speed", ride.stop_speed);
   ride.offset_max = r.Number("ride.offset_max", 0);

@@ -62,19 +62,21 @@ double RidePlanner::Offset(const board_state_t& b, double dt, bool active) {
   if (active && (cmd_.heading_loop || cmd_.lateral_loop)) {
     double heading_error = heading_.mean() - heading_d_.mean();
     const double rate_error = heading_.rate() - heading_d_.rate();
+    const double v = b.speed >= 0 ? std::max(b.speed, s_.steering_speed_min) : std::min(b.speed, -s_.steering_speed_min);
     if (cmd_.lateral_loop) {
       // Signed distance of the board to the left of the desired path (direction desired_heading).
       const double nx = -std::sin(cmd_.desired_heading);
       const double e = nx * (lateral_.mean() - lateral_d_.mean());
       const double e_rate = nx * (lateral_.rate() - lateral_d_.rate());
-      heading_error += std::clamp(s_.k_lateral * e + s_.d_lateral * e_rate, -s_.lateral_heading_max,
+      // The board closes on the path at v sin(heading error): the correction is divided by the signed speed, so the
+      // lateral loop keeps its bandwidth (k_lateral, 1/s) at every speed and backwards too.
+      heading_error += std::clamp((s_.k_lateral * e + s_.d_lateral * e_rate) / v, -s_.lateral_heading_max,
                                   s_.lateral_heading_max);  // left of the path: turn right
     }
     // The steering turns the board at thetad = v tan(c) / l (front pad +c, back pad -c): the heading loop asks for
     // a rate (the feed-forward plus eq. 20's correction) and inverts that response at the signed speed, so its
     // bandwidth is the same at every speed and the loop turns the right way when the board rolls backwards.
     const double rate = cmd_.desired_heading_rate - s_.k_heading * heading_error - s_.d_heading * rate_error;
-    const double v = b.speed >= 0 ? std::max(b.speed, s_.steering_speed_min) : std::min(b.speed, -s_.steering_speed_min);
     c = std::atan(s_.half_axle_distance * rate / v);
   }
   c = std::clamp(c, -s_.offset_max, s_.offset_max);
@@ -93,9 +95,15 @@ RidePlanner::Gait RidePlanner::ShapeGait(double a, double c, double speed, doubl
   Gait g;
   // The rotor's yaw reaction reaches the board through the feet's grip on the pads: its angular acceleration
   // a_r w^2 is what the feet must hold without turning on the pads.
-  g.rotor = std::min({std::fabs(a), s_.rotor_amplitude_max, room, s_.rotor_acceleration_max / (w * w)});
+  // At speed the rotor's reaction also rocks the board's heading, by about board_yaw_per_rotor a_r, which sways its
+  // path sideways at v times that rocking's rate: v w board_yaw_per_rotor a_r, held to the same budget as the pad's
+  // swing.
+  const double rocking_limit =
+      s_.swing_acceleration_max / (s_.board_yaw_per_rotor * w * std::max(std::fabs(speed), 1e-3));
+  g.rotor = std::min({std::fabs(a), s_.rotor_amplitude_max, room, s_.rotor_acceleration_max / (w * w), rocking_limit});
   // Hips: the swinging pad's leg turns by 2 a_p - a_r, the other leg by -a_r (its pad stays at the offset).
-  const double pad_max = std::max(0.0, std::min(NoSlipAmplitude(speed), 0.5 * (room + g.rotor)));
+  const double pad_max =
+      std::max(0.0, std::min({NoSlipAmplitude(speed), s_.pad_amplitude_max, 0.5 * (room + g.rotor)}));
   g.pad = std::clamp(a, -pad_max, pad_max);
   const double swing = 2.0 * std::fabs(g.pad) - g.rotor;
   if (a >= 0) {

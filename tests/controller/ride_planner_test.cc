@@ -61,7 +61,7 @@ TEST_F(RidePlannerTest, DriveGaitSwingsTheFrontPadInPhaseWithTheRotorWithinTheHi
   const double c = debug_.offset, sn = std::sin(debug_.phase);
   EXPECT_NEAR(debug_.amplitude, settings_.amplitude_max, 1e-12);
   const double ar = debug_.rotor_amplitude, ap = debug_.pad_amplitude;
-  EXPECT_GT(ar, 0.1);
+  EXPECT_GT(ar, 0.05);
   EXPECT_GT(ap, 0.1);
   EXPECT_NEAR(ref_.psi, ar * sn, 1e-12);
   const int front = settings_.front_pad_left_leg ? 0 : 1;
@@ -69,6 +69,17 @@ TEST_F(RidePlannerTest, DriveGaitSwingsTheFrontPadInPhaseWithTheRotorWithinTheHi
   EXPECT_NEAR(ref_.psi + ref_.hip_yaw[front], c + 2 * ap * sn, 1e-12);
   EXPECT_NEAR(ref_.psi + ref_.hip_yaw[1 - front], -c, 1e-12);
   EXPECT_LE(max_joint_, settings_.hip_yaw_limit + 1e-12);
+}
+
+// At speed the rotor's swing is held to the lateral budget of the board's rocking, v w board_yaw_per_rotor a_r.
+TEST_F(RidePlannerTest, RotorSwingShrinksWithSpeedToTheRockingBudget) {
+  cmd_.speed_loop = true;
+  cmd_.desired_speed = 1.5;
+  board_.speed = board_.yd = 1.0;
+  Run(3.0);
+  const double rocking = 1.0 * debug_.frequency * settings_.board_yaw_per_rotor * debug_.rotor_amplitude;
+  EXPECT_NEAR(rocking, settings_.swing_acceleration_max, 1e-9);
+  EXPECT_LE(debug_.rotor_amplitude * debug_.frequency * debug_.frequency, settings_.rotor_acceleration_max + 1e-9);
 }
 
 // Braking is not the forward gait half a period later: the back pad swings in phase with the rotor and the front
@@ -81,7 +92,7 @@ TEST_F(RidePlannerTest, BrakingGaitSwingsTheBackPadInPhaseWithTheRotor) {
   EXPECT_NEAR(debug_.amplitude, -settings_.amplitude_max, 1e-12);
   const double c = debug_.offset, sn = std::sin(debug_.phase);
   const double ar = debug_.rotor_amplitude, ap = debug_.pad_amplitude;
-  EXPECT_GT(ar, 0.1);
+  EXPECT_GT(ar, 0.05);
   EXPECT_LT(ap, -0.05);
   EXPECT_NEAR(ref_.psi, ar * sn, 1e-12);
   const int front = settings_.front_pad_left_leg ? 0 : 1;

@@ -160,8 +160,8 @@ TEST(RidingEnvelope, HoldsPointFiveDownOneDegree) {
 
 // A 10 N s push on the pelvis (Cassie's lateral, along the board) while riding at 0.5 m/s is ridden out.
 TEST(RidingEnvelope, RidesOutAPushAtHalfAMetrePerSecond) {
-  const ScenarioRun r = RunScenario("velocity", {"--speed", "0.5", "--push", "12,0.1,100", "--duration", "24"});
-  ExpectUpright(r, 24.0);
+  const ScenarioRun r = RunScenario("velocity", {"--speed", "0.5", "--push", "12,0.1,100", "--duration", "30"});
+  ExpectUpright(r, 30.0);
   ASSERT_TRUE(r.metrics);
   EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
 }

@@ -69,7 +69,7 @@ class SweepTest(unittest.TestCase):
         self.assertAlmostEqual(float(summary[0]["success_rate"]), successes / 2)
         with open(os.path.join(self.out, "summary.md")) as f:
             markdown = f.read()
-        self.assertRegex(markdown, r"\| stand \|  \|  \| on \| 2 \| %d \|" % successes)
+        self.assertRegex(markdown, r"\| stand \|  \|  \|  \|  \| on \| 2 \| %d \|" % successes)
 
     def test_collect_reads_a_changed_run(self):
         copy = os.path.join(self.dir.name, "copy")
@@ -112,6 +112,18 @@ class SweepJobListTest(unittest.TestCase):
             self.assertFalse(os.path.exists(os.path.join(out, "runs")), "--print-jobs runs nothing")
             with open(os.path.join(out, "jobs.json")) as f:
                 self.assertEqual(len(json.load(f)), len(lines))
+
+    def test_speed_and_slope_are_axes_of_the_envelope(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "plan")
+            result = subprocess.run([SWEEP, "incline", "--speed", "0.3,0.5", "--slope=-0.01,0.0,0.01", "--out", out,
+                                     "--build", tool_paths.BUILD_DIR, "--print-jobs"],
+                                    capture_output=True, text=True, timeout=60)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            lines = result.stdout.strip().splitlines()
+            self.assertEqual(len(lines), 2 * 3)
+            self.assertEqual(sum("--speed 0.5 " in line for line in lines), 3)
+            self.assertEqual(sum("--slope -0.01 " in line for line in lines), 2)
 
     def test_bad_noise_value_is_refused(self):
         result = subprocess.run([SWEEP, "stand", "--noise", "loud", "--print-jobs", "--build", tool_paths.BUILD_DIR],

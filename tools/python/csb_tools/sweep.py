@@ -16,19 +16,25 @@ LCM_BASE_PORT = 7667
 # Metrics summarised per setting (mean over the runs that wrote metrics.json; lists count by their largest item).
 SUMMARY_METRICS = ["speed_rms_error_last_10s", "heading_rms_error", "path_error_rms", "pelvis_height_error_max",
                    "friction_ratio_max_true", "slip_events", "qp_fallbacks", "realtime_factor"]
-RUN_COLUMNS = (["id", "scenario", "mu", "board_mass", "noise", "seed", "exit_code", "success", "fell", "fall_time_s"]
-               + SUMMARY_METRICS)
+RUN_COLUMNS = (["id", "scenario", "mu", "board_mass", "speed", "slope", "noise", "seed", "exit_code", "success",
+                "fell", "fall_time_s", "mean_speed_last_10s"] + SUMMARY_METRICS)
 
 
-def plan(scenario, mus, noises, seeds, board_masses=(None,)):
-    """Every combination as a setting dict with a run id; mu or board mass None means the scenario's default."""
+def plan(scenario, mus, noises, seeds, board_masses=(None,), speeds=(None,), slopes=(None,)):
+    """Every combination as a setting dict with a run id; mu, board mass, speed or slope None means the scenario's
+    default."""
     runs = []
-    for k, (mu, mass, noise, seed) in enumerate(itertools.product(mus, board_masses, noises, seeds)):
+    combos = itertools.product(mus, board_masses, speeds, slopes, noises, seeds)
+    for k, (mu, mass, speed, slope, noise, seed) in enumerate(combos):
         name = f"{k:04d}_{scenario}_mu{mu if mu is not None else 'default'}"
         if mass is not None:
             name += f"_board{mass}kg"
+        if speed is not None:
+            name += f"_speed{speed}"
+        if slope is not None:
+            name += f"_slope{slope}"
         runs.append({"id": f"{name}_noise{noise}_seed{seed}", "index": k, "scenario": scenario, "mu": mu,
-                     "board_mass": mass, "noise": noise, "seed": seed})
+                     "board_mass": mass, "speed": speed, "slope": slope, "noise": noise, "seed": seed})
     return runs
 
 
@@ -48,6 +54,10 @@ def job_line(run, out_dir, root, build, duration, netns=True, extra_args=()):
         cmd += ["--mu", repr(run["mu"])]
     if run.get("board_mass") is not None:
         cmd += ["--board-mass", repr(run["board_mass"])]
+    if run.get("speed") is not None:
+        cmd += ["--speed", repr(run["speed"])]
+    if run.get("slope") is not None:
+        cmd += ["--slope", repr(run["slope"])]
     if run["noise"] == "off":
         cmd.append("--no-noise")
     cmd += list(extra_args)
@@ -120,9 +130,10 @@ def run_row(run):
     metrics = read_metrics(run["dir"])
     fell = bool(metrics.get("fell")) if metrics else None
     row = {"id": run["id"], "scenario": run["scenario"], "mu": run["mu"], "board_mass": run.get("board_mass"),
-           "noise": run["noise"], "seed": run["seed"],
+           "speed": run.get("speed"), "slope": run.get("slope"), "noise": run["noise"], "seed": run["seed"],
            "exit_code": exit_code, "success": exit_code == 0 and metrics is not None and fell is False,
-           "fell": fell, "fall_time_s": metric_value(metrics, "fall_time_s")}
+           "fell": fell, "fall_time_s": metric_value(metrics, "fall_time_s"),
+           "mean_speed_last_10s": metric_value(metrics, "mean_speed_last_10s")}
     for key in SUMMARY_METRICS:
         row[key] = metric_value(metrics, key)
     return row
@@ -133,11 +144,12 @@ def summarise(rows):
     metric."""
     groups = {}
     for row in rows:
-        groups.setdefault((row["scenario"], row["mu"], row["board_mass"], row["noise"]), []).append(row)
+        key = (row["scenario"], row["mu"], row["board_mass"], row.get("speed"), row.get("slope"), row["noise"])
+        groups.setdefault(key, []).append(row)
     table = []
-    for (scenario, mu, mass, noise), members in groups.items():
-        out = {"scenario": scenario, "mu": mu, "board_mass": mass, "noise": noise, "runs": len(members),
-               "successes": sum(r["success"] for r in members)}
+    for (scenario, mu, mass, speed, slope, noise), members in groups.items():
+        out = {"scenario": scenario, "mu": mu, "board_mass": mass, "speed": speed, "slope": slope, "noise": noise,
+               "runs": len(members), "successes": sum(r["success"] for r in members)}
         out["success_rate"] = out["successes"] / out["runs"]
         out["seeds"] = " ".join(str(r["seed"]) for r in members)
         for key in SUMMARY_METRICS:
@@ -172,8 +184,8 @@ def write_markdown(path, rows, columns, title):
             f.write("| " + " | ".join(fmt(row[c]) for c in columns) + " |\n")
 
 
-SUMMARY_COLUMNS = (["scenario", "mu", "board_mass", "noise", "runs", "successes", "success_rate", "seeds"]
-                   + SUMMARY_METRICS)
+SUMMARY_COLUMNS = (["scenario", "mu", "board_mass", "speed", "slope", "noise", "runs", "successes", "success_rate",
+                    "seeds"] + SUMMARY_METRICS)
 
 
 def collect(out_dir):

@@ -9,6 +9,8 @@ struct RideSettings {
   double frequency_full_speed;  // m/s, |v| from which w = frequency_max (linear in |v| below)
   double amplitude_max;      // rad, |a|, the speed loop's thrust command
   double rotor_amplitude_max;  // rad, pelvis-yaw (rotor) amplitude
+  double pad_amplitude_max;  // rad, a_p: the swinging pad turns by 2 a_p about the offset
+  double board_yaw_per_rotor;  // the board's heading rocks by this times the rotor's swing (measured in simulation)
   double rotor_acceleration_max;  // rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads
   double stop_speed;         // m/s: asked for rest and slower than this, the gait stops
   double stand_brake_speed;  // m/s: standing (or without a fresh command) on a board faster than this: brake
@@ -24,7 +26,7 @@ struct RideSettings {
   double k_heading;          // 1/s: heading rate asked per rad of heading error (eq. 20 scheduled with speed)
   double d_heading;          // heading rate asked per rad/s of heading-rate error
   double steering_speed_min; // m/s: below this the steering inverts the yaw response of this speed
-  double k_lateral, d_lateral;     // rad/m, rad s/m: heading correction per lateral error
+  double k_lateral, d_lateral;     // 1/s, -: heading correction (k e + d e_rate) / v per lateral error
   double lateral_heading_max;      // rad, largest heading correction of the lateral loop
   double lean_max;           // rad
   double pad_filter_tau;     // s, low-pass of the pad angles for the turn radius
