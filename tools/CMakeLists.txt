@@ -7,7 +7,8 @@ target_link_libraries(pd_hold PRIVATE csb_pd_hold csb_lcm_util CLI11::CLI11)
 install(TARGETS pd_hold RUNTIME DESTINATION bin)
 
 if(TARGET controller AND TARGET sim_bridge AND TARGET estimator)
-  add_library(csb_scenario scenario/scenario.cc scenario/run_metrics.cc scenario/scenario_runner.cc)
+  add_library(csb_scenario scenario/scenario.cc scenario/contact_figures.cc scenario/run_metrics.cc
+    scenario/report_directory.cc scenario/scenario_runner.cc)
   target_include_directories(csb_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
   target_link_libraries(csb_scenario PUBLIC csb_lcm_util csb_process csb_common csb_lcmtypes PRIVATE yaml-cpp)
 
@@ -35,11 +36,11 @@ add_subdirectory(fault_proxy)
 # render: a logged run drawn offscreen with MuJoCo into an MP4 (GLFW for the OpenGL context, ffmpeg to encode).
 find_package(glfw3 QUIET)
 if(glfw3_FOUND)
-  add_library(csb_render render/qpos_frames.cc render/offscreen_renderer.cc render/video_encoder.cc)
+  add_library(csb_render render/qpos_frames.cc render/offscreen_renderer.cc render/video_encoder.cc
+    render/report_scene.cc)
   target_include_directories(csb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
-  target_link_libraries(csb_render PUBLIC mujoco::mujoco glfw csb_common csb_lcmtypes lcm::lcm)
+  target_link_libraries(csb_render PUBLIC mujoco::mujoco glfw csb_common csb_lcmtypes lcm::lcm PRIVATE yaml-cpp)
   add_executable(render render/main.cc)
-  target_compile_definitions(render PRIVATE CSB_MODEL_DIR="${CSB_MODEL_DIR}")
   target_link_libraries(render PRIVATE csb_render CLI11::CLI11)
   install(TARGETS render RUNTIME DESTINATION bin)
 else()

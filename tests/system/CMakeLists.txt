@@ -1,4 +1,8 @@
 if(TARGET scenario)
+  # The report's figures and its directory, on synthetic inputs (no processes).
+  add_executable(test_run_metrics test_run_metrics.cc test_report_directory.cc)
+  target_link_libraries(test_run_metrics PRIVATE csb_scenario yaml-cpp GTest::gtest_main)
+  gtest_discover_tests(test_run_metrics TEST_PREFIX system.)
   add_executable(test_scenarios test_scenarios.cc)
   target_compile_definitions(test_scenarios PRIVATE CSB_SCENARIO="$<TARGET_FILE:scenario>")
   target_link_libraries(test_scenarios PRIVATE csb_process yaml-cpp GTest::gtest_main)

@@ -1,6 +1,11 @@
 // Acceptance tests of the whole stack: each runs the real `scenario` runner, which starts sim_bridge (lockstep,
 // sensor noise on), the estimator and the controller as separate processes over LCM, and checks its metrics.json.
 // Every case runs in its own private network namespace (see CMakeLists.txt).
+//
+// Each figure is asserted on data that must be present (a figure whose message never came is null in the report
+// and fails here), and each bound sits at about 2-3x the value measured in lockstep (the measured value is in the
+// comment) unless a physical limit is the claim (the friction cone). The peaks and counts are taken on every
+// 0.5 ms tick; after a fall, the top-level figures stop at the fall time (docs/tools.md, "metrics.json").
 #include <unistd.h>
 
 #include <cmath>
@@ -15,22 +20,37 @@
 namespace csb {
 namespace {
 
+// Runs the scenario and returns its metrics; the runner's exit code must say how the run ended (0 upright,
+// 1 fell).
 YAML::Node RunScenario(const std::string& name, const std::vector<std::string>& extra = {}) {
   const std::string out = ::testing::TempDir() + "scenario_" + name + "_" + std::to_string(getpid());
-  std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", out, "--no-plots", "--no-log", "--quiet"};
+  std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", out, "--overwrite", "--no-plots", "--no-log",
+                                   "--quiet"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   process::ChildProcess runner(argv, out + ".log");
   const int rc = runner.Wait(900);
-  EXPECT_EQ(rc, 0) << process::ReadFile(out + ".log") << process::ReadFile(out + "/sim_bridge.log")
-                   << process::ReadFile(out + "/controller.log") << process::ReadFile(out + "/estimator.log");
-  if (rc != 0) return YAML::Node();
-  return YAML::LoadFile(out + "/metrics.json");
+  const std::string logs = process::ReadFile(out + ".log") + process::ReadFile(out + "/sim_bridge.log") +
+                           process::ReadFile(out + "/controller.log") + process::ReadFile(out + "/estimator.log");
+  EXPECT_TRUE(rc == 0 || rc == 1) << "exit " << rc << "\n" << logs;
+  if (rc != 0 && rc != 1) return YAML::Node();
+  const YAML::Node m = YAML::LoadFile(out + "/metrics.json");
+  EXPECT_EQ(rc, m["fell"].as<bool>() ? 1 : 0) << "the exit code says how the run ended";
+  return m;
 }
 
 double Max(const YAML::Node& list) {
   double m = -1e9;
-  for (const auto& v : list) m = std::max(m, v.as<double>());
+  for (const auto& v : list) m = std::max(m, v.as<double>());  // a null (never loaded) point throws: fails
   return m;
+}
+
+// The controller answered (and explained) every step: the figures below are taken on all of them.
+void ExpectEveryStepAnswered(const YAML::Node& m) {
+  const double steps = m["simulated_steps"].as<double>();
+  EXPECT_GT(steps, 0.0);
+  EXPECT_GE(m["commands"].as<double>(), 0.99 * steps);
+  EXPECT_GE(m["debug_messages"].as<double>(), 0.99 * steps);
+  EXPECT_EQ(m["qp_failures"].as<int>(), 0);
 }
 
 // Issue: controller, item 5. Standing on the board for 20 s with the real estimator.
@@ -39,14 +59,15 @@ TEST(System, StandsOnTheBoardFor20Seconds) {
   ASSERT_TRUE(m);
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 20.0, 0.02);
-  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.05);
-  EXPECT_LT(m["board_displacement_max"].as<double>(), 0.05);
-  const double mu = m["friction_coefficient"].as<double>();
-  EXPECT_LT(Max(m["friction_ratio_max_solved"]), mu);
-  EXPECT_LT(Max(m["friction_ratio_max_true"]), mu);
-  EXPECT_GT(m["normal_force_min_solved"].as<double>(), 5.0);
-  EXPECT_GT(m["normal_force_min_true"].as<double>(), 0.0);
-  EXPECT_LE(m["torque_limit_ratio_max"].as<double>(), 1.0);
+  ExpectEveryStepAnswered(m);
+  EXPECT_EQ(m["qp_fallbacks"].as<int>(), 0);                   // measured 0
+  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.05);  // measured 0.026 m
+  EXPECT_LT(m["board_displacement_max"].as<double>(), 0.003);  // measured 0.0012 m
+  // The feet hold the pads: no point at the cone, none unloaded.
+  EXPECT_LT(Max(m["friction_ratio_max_true"]), 0.98 * m["friction_coefficient"].as<double>());  // measured 0.45
+  EXPECT_EQ(m["slip_events"].as<int>(), 0);
+  EXPECT_GT(m["normal_force_min_true"].as<double>(), 25.0);   // measured 57 N
+  EXPECT_LT(m["torque_limit_ratio_max"].as<double>(), 0.5);   // measured 0.21
 }
 
 // A 10 N s lateral push on the pelvis at 10 s: Cassie recovers and stays on the board.
@@ -55,20 +76,25 @@ TEST(System, RecoversFromALateralPush) {
   ASSERT_TRUE(m);
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 20.0, 0.02);
-  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.08);
-  EXPECT_LE(m["torque_limit_ratio_max"].as<double>(), 1.0);
+  ExpectEveryStepAnswered(m);
+  EXPECT_GT(m["board_displacement_max"].as<double>(), 0.2);     // measured 2.67 m: the push reached the board
+  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.06);   // measured 0.027 m
+  EXPECT_LT(m["slip_time_s"].as<double>(), 0.02);               // measured 0.0075 s (3 episodes, at the push)
+  EXPECT_LT(m["torque_limit_ratio_max"].as<double>(), 0.8);     // measured 0.33
 }
 
-// Issue: riding. Velocity tracking from rest (paper Fig. 5): 0.5 m/s held within 0.05 m/s RMS over the last
-// 10 s of 30 s, lateral drift under 0.2 m.
+// Issue: riding. Velocity tracking from rest (paper Fig. 5): 0.5 m/s held over the last 10 s of 30 s.
 TEST(System, VelocityTrackingFromRest) {
   const YAML::Node m = RunScenario("velocity");
   ASSERT_TRUE(m);
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 30.0, 0.02);
-  EXPECT_LT(m["speed_rms_error_last_10s"].as<double>(), 0.05);
-  EXPECT_NEAR(m["mean_speed_last_10s"].as<double>(), 0.5, 0.05);
-  EXPECT_LT(m["lateral_drift_max"].as<double>(), 0.2);
+  ExpectEveryStepAnswered(m);
+  EXPECT_NEAR(m["speed_window_start_s"].as<double>(), 20.0, 0.02);  // the window is the run's last 10 s
+  EXPECT_LT(m["rise_time_s"].as<double>(), 20.0);                    // measured 16.5 s: reached before it
+  EXPECT_LT(m["speed_rms_error_last_10s"].as<double>(), 0.04);       // measured 0.017 m/s
+  EXPECT_NEAR(m["mean_speed_last_10s"].as<double>(), 0.5, 0.05);     // measured 0.486 m/s
+  EXPECT_LT(m["lateral_drift_max"].as<double>(), 0.2);               // measured 0.075 m
 }
 
 // Circle (paper Fig. 6): 15 s straight, then theta_d = 0.2 (t - 15) + pi/2.
@@ -77,27 +103,41 @@ TEST(System, CircleHoldsTheHeading) {
   ASSERT_TRUE(m);
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 40.0, 0.02);
-  EXPECT_LT(m["heading_rms_error"].as<double>(), 0.15);
+  ExpectEveryStepAnswered(m);
+  EXPECT_LT(m["heading_rms_error"].as<double>(), 0.1);  // measured 0.039 rad
 }
 
-// Sinusoidal path from 0.8 m/s (paper Fig. 8): with lean the feet's friction ratio stays below mu throughout.
+// Sinusoidal path from 0.8 m/s (paper Fig. 8): with lean, Cassie stays up and the feet's friction ratio stays
+// below the cone throughout (on every tick, all four points).
 TEST(System, SinusoidWithLeanStaysInsideTheFrictionCone) {
   const YAML::Node m = RunScenario("sinusoid");
   ASSERT_TRUE(m);
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 20.0, 0.02);
-  EXPECT_LT(Max(m["friction_ratio_max_true"]), m["friction_coefficient"].as<double>());
-  EXPECT_EQ(m["slip_events"].as<int>(), 0);
+  ExpectEveryStepAnswered(m);
+  EXPECT_LT(Max(m["friction_ratio_max_true"]), 0.98 * m["friction_coefficient"].as<double>());  // measured 0.45
+  EXPECT_EQ(m["slip_events"].as<int>(), 0);                   // measured 0
+  EXPECT_LT(m["heading_rms_error"].as<double>(), 0.17);        // measured 0.070 rad: it follows the sinusoid
 }
 
-// ... and without lean the feet reach the friction cone within the run: they slip. The simulated foot-pad friction
-// is the same mu, so the ratio stops at the cone (0.98 mu counts) instead of passing it.
+// ... and without lean the feet reach the friction cone and slide while Cassie is still up: the slip comes first,
+// the fall (if any) after it. The simulated foot-pad friction is the same mu, so the ratio stops at the cone
+// (0.98 mu counts) instead of passing it. The top-level figures stop at the fall; what came after is apart.
 TEST(System, SinusoidWithoutLeanExceedsTheFrictionCone) {
   const YAML::Node m = RunScenario("sinusoid", {"--no-lean"});
   ASSERT_TRUE(m);
-  EXPECT_GE(Max(m["friction_ratio_max_true"]), 0.98 * m["friction_coefficient"].as<double>());
-  EXPECT_GE(m["friction_exceed_time_s"].as<double>(), 0.0);
-  EXPECT_GT(m["slip_events"].as<int>(), 0);
+  const double mu = m["friction_coefficient"].as<double>();
+  EXPECT_GE(Max(m["friction_ratio_max_true"]), 0.98 * mu);  // measured 1.0 mu, before the fall
+  EXPECT_GT(m["slip_events"].as<int>(), 0);                  // measured NOLEAN_EVENTS episodes before the fall
+  const double first_slip = m["friction_exceed_time_s"].as<double>();  // measured NOLEAN_FIRST s
+  if (m["fell"].as<bool>()) {
+    // The slip leads the fall by far more than a collapse takes (measured NOLEAN_GAP s: first slip 0.09 s, fall
+    // 1.51 s); a controller that lets Cassie collapse slides its feet only as it falls.
+    EXPECT_LT(first_slip, m["fall_time_s"].as<double>() - 0.5);
+    EXPECT_FALSE(m["after_fall"].IsNull());
+  } else {
+    EXPECT_TRUE(m["after_fall"].IsNull());
+  }
 }
 
 // Obstacle avoidance (paper Fig. 9): both 0.2 m spheres passed with positive clearance, from 0.2 m/s.
@@ -105,9 +145,11 @@ TEST(System, ObstaclesArePassedWithClearance) {
   const YAML::Node m = RunScenario("obstacles");
   ASSERT_TRUE(m);
   EXPECT_FALSE(m["fell"].as<bool>());
+  ExpectEveryStepAnswered(m);
   ASSERT_EQ(m["min_obstacle_clearance"].size(), 2u);
-  for (const auto& c : m["min_obstacle_clearance"]) EXPECT_GT(c.as<double>(), 0.0);
+  for (const auto& c : m["min_obstacle_clearance"]) EXPECT_GT(c.as<double>(), 0.0);  // measured 0.027, 0.106 m
   EXPECT_TRUE(m["obstacles_passed"].as<bool>());
+  EXPECT_LT(m["path_error_rms"].as<double>(), 0.12);  // measured 0.049 m
 }
 
 }  // namespace

@@ -121,6 +121,23 @@ class IdentifyRefusesUnusableInputTest(unittest.TestCase):
                 w.write("BOARD_SENSORS", m.encode(), 1000 + 500 * k)
         self.assert_refused(path, "BOARD_STATE", "BOARD_SENSORS (10)")
 
+    def test_output_goes_only_where_it_is_told(self):
+        # No --out: refused, and nothing appears in the current folder.
+        path = os.path.join(self.dir.name, "sensors_only.lcmlog")
+        open(path, "w").close()
+        work = os.path.join(self.dir.name, "cwd")
+        os.mkdir(work)
+        result = subprocess.run([IDENTIFY, path, "--quiet"], capture_output=True, text=True, timeout=60, cwd=work)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("--out", result.stderr)
+        self.assertEqual(os.listdir(work), [])
+        # A folder that does not exist: refused before reading the log.
+        missing = os.path.join(self.dir.name, "no_such_folder", "fit.yaml")
+        result = subprocess.run([IDENTIFY, path, "--out", missing, "--quiet"], capture_output=True, text=True,
+                                timeout=60)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("no_such_folder", result.stderr)
+
 
 if __name__ == "__main__":
     unittest.main()

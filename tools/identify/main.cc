@@ -1,4 +1,6 @@
 // identify: fits the simplified snakeboard model's parameters to the board motion of an LCM log.
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -12,12 +14,12 @@
 int main(int argc, char** argv) {
   using namespace csb::identify;
   CLI::App app{"identify: fit m-relative J, Jr, Jw and l of the simplified snakeboard model to a logged run"};
-  std::string log_path, out_path = "snakeboard_fit.yaml", source = "auto";
+  std::string log_path, out_path, source = "auto";
   FitOptions o;
   double sample_period = 0.002;
   bool quiet = false;
   app.add_option("log", log_path, "lcm-logger log of a run (e.g. a scenario report's run.lcmlog)")->required();
-  app.add_option("--out", out_path, "YAML of the fitted parameters");
+  app.add_option("--out", out_path, "YAML of the fitted parameters (the only file identify writes)")->required();
   app.add_option("--source", source, "board motion from: auto (truth if logged), truth, estimate")
       ->check(CLI::IsMember({"auto", "truth", "estimate"}));
   app.add_option("--mass", o.mass, "total mass m, fixed [kg]")->check(CLI::PositiveNumber);
@@ -32,7 +34,18 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--threads", o.threads, "Ceres threads")->check(CLI::PositiveNumber);
   app.add_flag("--quiet", quiet, "no progress lines");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  // Refused before the fit, not after minutes of it.
+  const size_t slash = out_path.find_last_of('/');
+  const std::string out_dir = slash == std::string::npos ? "." : out_path.substr(0, slash + 1);
+  if (access(out_dir.c_str(), W_OK) != 0) {
+    std::fprintf(stderr, "identify: cannot write '%s': no writable folder '%s'\n", out_path.c_str(), out_dir.c_str());
+    return 2;
+  }
   o.progress = !quiet;
   o.prediction.step = sample_period;
 

@@ -11,6 +11,7 @@
 
 #include "offscreen_renderer.h"
 #include "qpos_frames.h"
+#include "report_scene.h"
 #include "video_encoder.h"
 
 namespace {
@@ -34,15 +35,15 @@ void ReexecUnderXvfb(int argc, char** argv) {
 int main(int argc, char** argv) {
   using namespace csb::render;
   CLI::App app{"render: a logged run (SIM_GROUND_TRUTH qpos) rendered offscreen with MuJoCo into an MP4"};
-  std::string log_path, out_path = "run.mp4", scene = std::string(CSB_MODEL_DIR) + "/scene_flat.xml",
-                        ffmpeg = "ffmpeg";
+  std::string log_path, out_path = "run.mp4", scene, ffmpeg = "ffmpeg";
   int width = 640, height = 480;
   double fps = 30.0;
   CameraSettings camera;
   bool quiet = false;
   app.add_option("log", log_path, "lcm-logger log of a simulation run (a report's run.lcmlog)")->required();
   app.add_option("--out", out_path, "MP4 to write");
-  app.add_option("--scene", scene, "the MJCF scene the run used")->check(CLI::ExistingFile);
+  app.add_option("--scene", scene, "the MJCF scene the run used (default: the one its report records)")
+      ->check(CLI::ExistingFile);
   app.add_option("--width", width, "pixels (even)")->check(CLI::Range(16, 3840));
   app.add_option("--height", height, "pixels (even)")->check(CLI::Range(16, 2160));
   app.add_option("--fps", fps, "frames per second of the video")->check(CLI::Range(1.0, 240.0));
@@ -51,10 +52,22 @@ int main(int argc, char** argv) {
   app.add_option("--elevation", camera.elevation, "camera elevation [deg]");
   app.add_option("--ffmpeg", ffmpeg, "ffmpeg program");
   app.add_flag("--quiet", quiet, "no progress lines");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   if (width % 2 || height % 2) {
     std::fprintf(stderr, "render: --width and --height must be even (yuv420p)\n");
     return 2;
+  }
+  if (scene.empty()) {
+    std::string error;
+    scene = SceneOfReport(log_path, &error);
+    if (scene.empty()) {
+      std::fprintf(stderr, "render: %s\n", error.c_str());
+      return 2;
+    }
   }
 
   ReexecUnderXvfb(argc, argv);

@@ -1,4 +1,6 @@
 // scenario: runs one of the paper's scenarios as a simulation-in-the-loop and writes its report directory.
+// Exit codes: 0 completed upright, 1 completed and fell (report written), 2 bad flags or files, 3 a process failed.
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -21,8 +23,9 @@ int main(int argc, char** argv) {
   bool no_lean = false, no_noise = false, no_plots = false, no_log = false;
   uint64_t seed = 1;
   app.add_option("name", name, "scenario")->check(CLI::IsMember(csb::scenario::ScenarioNames()));
-  app.add_option("--out", o.out_dir, "report directory");
-  app.add_option("--duration", duration, "simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
+  app.add_option("--out", o.out_dir, "report directory (refused when not empty, unless --overwrite)");
+  app.add_flag("--overwrite", o.overwrite, "replace the files of an earlier run in --out");
+  app.add_option("--duration", duration, "simulated seconds, > 0 (default: the scenario's)");
   app.add_option("--speed", speed, "desired speed, m/s")->check(CLI::Range(0.0, 1.5));
   app.add_option("--initial-speed", initial_speed, "initial speed, m/s")->check(CLI::Range(0.0, 1.5));
   app.add_option("--mu", mu, "friction coefficient of the feet on the pads")->check(CLI::Range(0.05, 2.0));
@@ -47,7 +50,16 @@ int main(int argc, char** argv) {
   std::string faults;
   app.add_option("--fault-proxy", faults, "run tools/fault_proxy with these arguments (e.g. \"--drop 0.1\") "
                                           "between the processes");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : csb::scenario::kBadConfiguration;  // --help is not an error
+  }
+  if (app.count("--duration") && !(duration > 0 && std::isfinite(duration))) {
+    std::fprintf(stderr, "scenario: --duration must be a number of seconds > 0 (got %s)\n",
+                 app["--duration"]->as<std::string>().c_str());
+    return csb::scenario::kBadConfiguration;
+  }
   std::istringstream fault_words(faults);
   for (std::string word; fault_words >> word;) o.fault_proxy_args.push_back(word);
 
@@ -64,10 +76,8 @@ int main(int argc, char** argv) {
   if (no_plots) o.plot_script.clear();
 
   csb::scenario::RunMetrics metrics;
-  const int rc = csb::scenario::RunScenario(spec, o, &metrics);
-  if (rc == 0) {
-    std::printf("%s: %.1f s simulated, %s, realtime factor %.2f\nreport: %s\n", name.c_str(), metrics.sim_time_s,
-                metrics.fell ? "FELL" : "stayed up", metrics.realtime_factor, o.out_dir.c_str());
-  }
-  return rc;
+  const csb::scenario::RunOutcome outcome = csb::scenario::RunScenario(spec, o, &metrics);
+  if (outcome == csb::scenario::kCompletedUpright || outcome == csb::scenario::kCompletedFell)
+    std::printf("%s\n", csb::scenario::SummaryLine(spec, o, metrics).c_str());
+  return outcome;
 }

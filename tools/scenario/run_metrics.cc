@@ -6,15 +6,15 @@
 
 #include <csb/cassie_joints.h>
 
+#include "json_value.h"
+
 namespace csb::scenario {
 namespace {
 
 constexpr double kBoardHalfLength = 0.195;  // m, along the board axis: pads at +-0.135 m, 0.12 m long
 constexpr double kBoardHalfWidth = 0.11;    // m, pads 0.22 m wide
-// The simulated foot-pad friction is the scenario's mu, so a contact cannot hold a ratio above it: a ratio at the
-// cone (within 2 %) is a sliding contact. (MuJoCo's pyramidal cone lets the ratio reach a little above mu along
-// the diagonals; that counts too.)
-constexpr double kAtTheCone = 0.98;
+constexpr int64_t kSamplePeriodUs = 10000;  // tracking figures and the time series
+constexpr double kSpeedWindowS = 10.0;
 
 double Tilt(const double* q) {
   const double czz = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
@@ -33,10 +33,24 @@ double Clearance(double bx, double by, double theta, const Obstacle& o) {
 
 double Wrap(double a) { return std::remainder(a, 2 * M_PI); }
 
+std::optional<double> Rms(double sum_sq, int n) {
+  if (n <= 0) return std::nullopt;
+  return std::sqrt(sum_sq / n);
+}
+
+bool IsRiding(const ScenarioSpec& s) { return s.name != "stand" && s.name != "push"; }
+
 }  // namespace
 
-MetricsAccumulator::MetricsAccumulator(const ScenarioSpec& spec) : spec_(spec) {
-  m_.obstacle_clearance.assign(spec.obstacles.size(), 1e9);
+double SignedBoardSpeed(const ground_truth_t& t) {
+  const double theta = t.board_planar[2];
+  return t.board_planar_rate[0] * std::cos(theta) + t.board_planar_rate[1] * std::sin(theta);
+}
+
+MetricsAccumulator::MetricsAccumulator(const ScenarioSpec& spec)
+    : spec_(spec), upright_(spec.friction_coefficient), after_fall_(spec.friction_coefficient) {
+  m_.obstacle_clearance.assign(spec.obstacles.size(), std::nullopt);
+  speeds_.reserve(static_cast<size_t>(spec.duration_s * 1e6 / kSamplePeriodUs) + 16);
 }
 
 bool MetricsAccumulator::OpenCsv(const std::string& path) {
@@ -45,7 +59,7 @@ bool MetricsAccumulator::OpenCsv(const std::string& path) {
   std::fprintf(csv_,
                "t,x,y,theta,psi,phi_b,phi_f,speed,speed_d,heading_d,x_d,pelvis_z,tilt,est_x,est_y,est_theta,"
                "est_speed,fr_true_0,fr_true_1,fr_true_2,fr_true_3,fr_solved_0,fr_solved_1,fr_solved_2,fr_solved_3,"
-               "fn_solved_0,fn_solved_1,fn_solved_2,fn_solved_3,lean,gait_amplitude,gait_offset,curvature");
+               "fn_solved_0,fn_solved_1,fn_solved_2,fn_solved_3,lean,gait_amplitude,gait_offset,curvature,fell");
   for (int k = 0; k < kNumMotors; ++k) std::fprintf(csv_, ",tau_%d", k);
   std::fprintf(csv_, "\n");
   return true;
@@ -59,79 +73,74 @@ void MetricsAccumulator::OnTruth(const ground_truth_t& t) {
     m_.pelvis_z0 = t.pelvis_position[2];
     next_sample_us_ = t.utime;
   }
+  m_.sim_time_s = t.utime * 1e-6;
+  DetectFall(t);
+  ContactsAt(t.utime).OnTruth(t);
   if (t.utime < next_sample_us_) return;
-  next_sample_us_ = t.utime + 10000;
+  next_sample_us_ = t.utime + kSamplePeriodUs;
   Sample(t);
+}
+
+void MetricsAccumulator::OnDebug(const controller_debug_t& d) {
+  debug_ = d;
+  ContactsAt(d.utime).OnDebug(d);
+}
+
+void MetricsAccumulator::OnCommand(const motor_command_t& c) {
+  command_ = c;
+  ContactsAt(c.utime).OnCommand(c);
+}
+
+void MetricsAccumulator::DetectFall(const ground_truth_t& t) {
+  if (m_.fell) return;
+  if (t.pelvis_position[2] < m_.pelvis_z0 - 0.3 || Tilt(t.pelvis_orientation) > 0.7) {
+    m_.fell = true;
+    m_.fall_time_s = t.utime * 1e-6;
+  }
 }
 
 void MetricsAccumulator::Sample(const ground_truth_t& t) {
   const double time = t.utime * 1e-6;
-  m_.sim_time_s = time;
   const double x = t.board_planar[0], y = t.board_planar[1], theta = t.board_planar[2];
-  const double speed = std::hypot(t.board_planar_rate[0], t.board_planar_rate[1]);
-  const double z = t.pelvis_position[2], tilt = Tilt(t.pelvis_orientation);
-  if (!m_.fell && (z < m_.pelvis_z0 - 0.3 || tilt > 0.7)) {
-    m_.fell = true;
-    m_.fall_time_s = time;
-  }
-  m_.pelvis_height_error_max = std::max(m_.pelvis_height_error_max, std::fabs(z - m_.pelvis_z0));
+  const double speed = SignedBoardSpeed(t);
+  double rate = 0, slope = 0, second = 0;
+  const double heading_d = DesiredHeading(spec_, time, &rate);
+  const double x_d = spec_.name == "obstacles" ? DesiredLateral(spec_, y, &slope, &second) : x0_;
+  WriteCsvRow(t, speed, heading_d, x_d);
+  if (m_.fell) return;  // what follows judges the run: it stops at the fall
+
+  m_.pelvis_height_error_max = std::max(m_.pelvis_height_error_max, std::fabs(t.pelvis_position[2] - m_.pelvis_z0));
   m_.board_displacement_max = std::max(m_.board_displacement_max, std::hypot(x - x0_, y - y0_));
   m_.lateral_drift_max = std::max(m_.lateral_drift_max, std::fabs(x - x0_));
-
-  const bool riding = spec_.name != "stand" && spec_.name != "push";
-  if (riding) {
-    if (m_.rise_time_s < 0 && speed >= 0.9 * spec_.desired_speed) m_.rise_time_s = time;
+  if (IsRiding(spec_)) {
+    speeds_.push_back({time, speed});
+    if (!m_.rise_time_s && spec_.desired_speed > 0 && speed >= 0.9 * spec_.desired_speed) m_.rise_time_s = time;
     const double e = speed - spec_.desired_speed;
-    if (m_.rise_time_s >= 0) speed_sq_after_rise_ += e * e, ++n_after_rise_;
-    if (time >= spec_.duration_s - 10.0) speed_sq_last10_ += e * e, speed_sum_last10_ += speed, ++n_last10_;
+    if (m_.rise_time_s) speed_sq_after_rise_ += e * e, ++n_after_rise_;
   }
-  double rate = 0;
-  const double heading_d = DesiredHeading(spec_, time, &rate);
   if ((spec_.name == "circle" && time > spec_.turn_start_s) || spec_.name == "sinusoid") {
     const double e = Wrap(theta - heading_d);
     heading_sq_ += e * e, ++n_heading_;
   }
-  double slope = 0, second = 0;
-  const double x_d = spec_.name == "obstacles" ? DesiredLateral(spec_, y, &slope, &second) : x0_;
   if (spec_.name == "obstacles" || spec_.name == "velocity") path_sq_ += (x - x_d) * (x - x_d), ++n_path_;
-  for (size_t i = 0; i < spec_.obstacles.size(); ++i)
-    m_.obstacle_clearance[i] = std::min(m_.obstacle_clearance[i], Clearance(x, y, theta, spec_.obstacles[i]));
+  for (size_t i = 0; i < spec_.obstacles.size(); ++i) {
+    const double c = Clearance(x, y, theta, spec_.obstacles[i]);
+    if (!m_.obstacle_clearance[i] || c < *m_.obstacle_clearance[i]) m_.obstacle_clearance[i] = c;
+  }
   if (!spec_.obstacles.empty()) {
     bool passed = true;
     for (const Obstacle& o : spec_.obstacles) passed = passed && y > o.y + o.radius + kBoardHalfLength;
     m_.obstacles_passed = passed;
   }
+  SampleEstimates(t, speed);
+}
 
-  std::array<double, 4> fr_true{};
-  bool exceeded = false;
-  for (int i = 0; i < 4; ++i) {
-    const double fn = t.foot_force[3 * i + 2];
-    if (t.foot_in_contact[i] && fn > 5.0) {
-      fr_true[i] = std::hypot(t.foot_force[3 * i], t.foot_force[3 * i + 1]) / fn;
-      m_.friction_ratio_max_true[i] = std::max(m_.friction_ratio_max_true[i], fr_true[i]);
-      exceeded = exceeded || fr_true[i] >= kAtTheCone * spec_.friction_coefficient;
-    }
-    if (time >= 1.0) m_.normal_force_min_true = std::min(m_.normal_force_min_true, t.foot_in_contact[i] ? fn : 0.0);
-    if (debug_.utime > 0) {
-      m_.friction_ratio_max_solved[i] = std::max(m_.friction_ratio_max_solved[i], debug_.friction_ratio[i]);
-      m_.normal_force_min_solved = std::min(m_.normal_force_min_solved, debug_.normal_force[i]);
-    }
-  }
-  if (exceeded) {
-    ++m_.slip_events;
-    if (m_.friction_exceed_time_s < 0) m_.friction_exceed_time_s = time;
-  }
-  if (debug_.qp_status == 1) ++m_.qp_fallbacks;
-  for (int k = 0; k < kNumMotors; ++k)
-    m_.torque_limit_ratio_max =
-        std::max(m_.torque_limit_ratio_max, std::fabs(command_.torque[k]) / kMotorTorqueLimit[k]);
-
+void MetricsAccumulator::SampleEstimates(const ground_truth_t& t, double speed) {
   if (have_est_) {
-    const double eh = Wrap(board_est_.theta - theta), es = board_est_.speed - speed;
+    const double eh = Wrap(board_est_.theta - t.board_planar[2]), es = board_est_.speed - speed;
     est_heading_sq_ += eh * eh, est_speed_sq_ += es * es, ++n_est_;
-    m_.estimator_position_drift = std::hypot(board_est_.x - x, board_est_.y - y);
+    m_.estimator_position_drift = std::hypot(board_est_.x - t.board_planar[0], board_est_.y - t.board_planar[1]);
   }
-
   if (have_robot_est_) {
     double dv2 = 0;
     for (int k = 0; k < 3; ++k) dv2 += std::pow(robot_est_.pelvis_velocity[k] - t.pelvis_velocity[k], 2);
@@ -140,99 +149,138 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
     const double dot = std::fabs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
     const double angle = 2.0 * std::acos(std::min(1.0, dot));
     est_vel_sq_ += dv2, est_tilt_sq_ += angle * angle, ++n_robot_est_;
-    m_.estimator_pelvis_velocity_max_error = std::max(m_.estimator_pelvis_velocity_max_error, std::sqrt(dv2));
+    m_.estimator_pelvis_velocity_max_error =
+        std::max(m_.estimator_pelvis_velocity_max_error.value_or(0.0), std::sqrt(dv2));
   }
+}
 
-  if (csv_) {
-    std::fprintf(csv_, "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", time, x,
-                 y, theta, t.board_planar[3], t.board_planar[4], t.board_planar[5], speed,
-                 riding ? spec_.desired_speed : 0.0, heading_d, x_d, z, tilt, board_est_.x, board_est_.y,
-                 board_est_.theta, board_est_.speed);
-    for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", fr_true[i]);
-    for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", debug_.friction_ratio[i]);
-    for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.2f", debug_.normal_force[i]);
-    std::fprintf(csv_, ",%.5f,%.5f,%.5f,%.5f", debug_.lean_angle, debug_.gait_amplitude, debug_.gait_offset,
-                 debug_.turn_curvature);
-    for (int k = 0; k < kNumMotors; ++k) std::fprintf(csv_, ",%.3f", command_.torque[k]);
-    std::fprintf(csv_, "\n");
-  }
+void MetricsAccumulator::WriteCsvRow(const ground_truth_t& t, double speed, double heading_d, double x_d) {
+  if (!csv_) return;
+  const double time = t.utime * 1e-6;
+  std::fprintf(csv_, "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", time,
+               t.board_planar[0], t.board_planar[1], t.board_planar[2], t.board_planar[3], t.board_planar[4],
+               t.board_planar[5], speed, IsRiding(spec_) ? spec_.desired_speed : 0.0, heading_d, x_d,
+               t.pelvis_position[2], Tilt(t.pelvis_orientation), board_est_.x, board_est_.y, board_est_.theta,
+               board_est_.speed);
+  const std::array<double, 4>& ratio = (m_.fell ? after_fall_ : upright_).last_true_ratio();
+  for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", ratio[i]);
+  for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", debug_.friction_ratio[i]);
+  for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.2f", debug_.normal_force[i]);
+  std::fprintf(csv_, ",%.5f,%.5f,%.5f,%.5f,%d", debug_.lean_angle, debug_.gait_amplitude, debug_.gait_offset,
+               debug_.turn_curvature, m_.fell ? 1 : 0);
+  for (int k = 0; k < kNumMotors; ++k) std::fprintf(csv_, ",%.3f", command_.torque[k]);
+  std::fprintf(csv_, "\n");
 }
 
 void MetricsAccumulator::OnStatus(const process_status_t& s) {
   std::map<std::string, int64_t>& counters = m_.process_counters[s.process];
   for (int i = 0; i < s.num_counters; ++i) counters[s.counter_name[i]] = s.counter_value[i];
-  if (s.process == "sim_bridge") {
-    m_.missed_deadlines = 0;
-    for (const char* name : {"commands_late", "realtime_overruns"}) {
-      const auto it = counters.find(name);
-      if (it != counters.end()) m_.missed_deadlines += it->second;
-    }
+  if (s.process != "sim_bridge") return;
+  auto value = [&counters](const char* name) {
+    const auto it = counters.find(name);
+    return it == counters.end() ? int64_t{0} : it->second;
+  };
+  m_.late_commands = value("commands_late");
+  m_.realtime_overruns = value("realtime_overruns");
+  m_.missed_deadlines = m_.late_commands + m_.realtime_overruns;
+  m_.simulated_steps = value("steps");
+}
+
+// The last 10 s before the run's real end: the fall, or the last sample. A run shorter than that has no window.
+void MetricsAccumulator::FinishSpeedWindow() {
+  if (speeds_.empty()) return;
+  const double end = m_.fell ? *m_.fall_time_s : speeds_.back().time;
+  const double start = end - kSpeedWindowS;
+  if (start < speeds_.front().time - 1e-9) return;
+  double sum = 0, sq = 0;
+  int n = 0;
+  for (const SpeedSample& s : speeds_) {
+    if (s.time < start - 1e-9) continue;
+    const double e = s.speed - spec_.desired_speed;
+    sum += s.speed, sq += e * e, ++n;
   }
+  if (n == 0) return;
+  m_.speed_window_start_s = start;
+  m_.mean_speed_last_10s = sum / n;
+  m_.speed_rms_error_last_10s = std::sqrt(sq / n);
 }
 
 void MetricsAccumulator::Finish(double wall_time_s) {
   m_.wall_time_s = wall_time_s;
   m_.realtime_factor = wall_time_s > 0 ? m_.sim_time_s / wall_time_s : 0;
-  auto rms = [](double sq, int n) { return n > 0 ? std::sqrt(sq / n) : 0.0; };
-  m_.speed_rms_error_after_rise = rms(speed_sq_after_rise_, n_after_rise_);
-  m_.speed_rms_error_last_10s = rms(speed_sq_last10_, n_last10_);
-  m_.mean_speed_last_10s = n_last10_ > 0 ? speed_sum_last10_ / n_last10_ : 0.0;
-  m_.heading_rms_error = rms(heading_sq_, n_heading_);
-  m_.path_error_rms = rms(path_sq_, n_path_);
-  m_.estimator_heading_rms_error = rms(est_heading_sq_, n_est_);
-  m_.estimator_speed_rms_error = rms(est_speed_sq_, n_est_);
-  m_.estimator_pelvis_velocity_rms_error = rms(est_vel_sq_, n_robot_est_);
-  m_.estimator_pelvis_orientation_rms_error = rms(est_tilt_sq_, n_robot_est_);
+  m_.speed_rms_error_after_rise = Rms(speed_sq_after_rise_, n_after_rise_);
+  FinishSpeedWindow();
+  m_.heading_rms_error = Rms(heading_sq_, n_heading_);
+  m_.path_error_rms = Rms(path_sq_, n_path_);
+  m_.estimator_heading_rms_error = Rms(est_heading_sq_, n_est_);
+  m_.estimator_speed_rms_error = Rms(est_speed_sq_, n_est_);
+  m_.estimator_pelvis_velocity_rms_error = Rms(est_vel_sq_, n_robot_est_);
+  m_.estimator_pelvis_orientation_rms_error = Rms(est_tilt_sq_, n_robot_est_);
+  m_.upright = upright_.figures();
+  if (m_.fell) m_.after_fall = after_fall_.figures();
   if (csv_) std::fclose(csv_), csv_ = nullptr;
 }
 
 std::string MetricsAccumulator::ToJson() const {
   std::ostringstream o;
   o.precision(6);
-  auto arr = [&o](const auto& a) {
-    o << "[";
-    for (size_t i = 0; i < a.size(); ++i) o << (i ? ", " : "") << a[i];
-    o << "]";
+  auto field = [&o](const char* name, const auto& value) {
+    o << "  \"" << name << "\": ";
+    WriteJson(o, value);
+    o << ",\n";
   };
-  o << "{\n  \"scenario\": \"" << spec_.name << "\",\n";
-  o << "  \"lean\": " << (spec_.lean ? "true" : "false") << ",\n";
-  o << "  \"friction_coefficient\": " << spec_.friction_coefficient << ",\n";
-  o << "  \"time\": " << m_.sim_time_s << ",\n  \"wall_time_s\": " << m_.wall_time_s << ",\n";
-  o << "  \"realtime_factor\": " << m_.realtime_factor << ",\n";
-  o << "  \"fell\": " << (m_.fell ? "true" : "false") << ",\n  \"fall_time_s\": " << m_.fall_time_s << ",\n";
-  o << "  \"pelvis_height_error_max\": " << m_.pelvis_height_error_max << ",\n";
-  o << "  \"board_displacement_max\": " << m_.board_displacement_max << ",\n";
-  o << "  \"rise_time_s\": " << m_.rise_time_s << ",\n";
-  o << "  \"speed_rms_error_after_rise\": " << m_.speed_rms_error_after_rise << ",\n";
-  o << "  \"speed_rms_error_last_10s\": " << m_.speed_rms_error_last_10s << ",\n";
-  o << "  \"mean_speed_last_10s\": " << m_.mean_speed_last_10s << ",\n";
-  o << "  \"lateral_drift_max\": " << m_.lateral_drift_max << ",\n";
-  o << "  \"heading_rms_error\": " << m_.heading_rms_error << ",\n";
-  o << "  \"path_error_rms\": " << m_.path_error_rms << ",\n";
+  o << "{\n";
+  field("scenario", spec_.name);
+  field("scene_file", m_.scene_file);
+  field("lean", spec_.lean);
+  field("friction_coefficient", spec_.friction_coefficient);
+  field("desired_speed", spec_.desired_speed);
+  field("time", m_.sim_time_s);
+  field("wall_time_s", m_.wall_time_s);
+  field("realtime_factor", m_.realtime_factor);
+  field("fell", m_.fell);
+  field("fall_time_s", m_.fall_time_s);
+  field("pelvis_height_error_max", m_.pelvis_height_error_max);
+  field("board_displacement_max", m_.board_displacement_max);
+  field("rise_time_s", m_.rise_time_s);
+  field("speed_rms_error_after_rise", m_.speed_rms_error_after_rise);
+  field("speed_window_start_s", m_.speed_window_start_s);
+  field("speed_rms_error_last_10s", m_.speed_rms_error_last_10s);
+  field("mean_speed_last_10s", m_.mean_speed_last_10s);
+  field("lateral_drift_max", m_.lateral_drift_max);
+  field("heading_rms_error", m_.heading_rms_error);
+  field("path_error_rms", m_.path_error_rms);
   o << "  \"obstacles\": [";
   for (size_t i = 0; i < spec_.obstacles.size(); ++i)
-    o << (i ? ", " : "") << "[" << spec_.obstacles[i].x << ", " << spec_.obstacles[i].y << ", " << spec_.obstacles[i].radius << "]";
+    o << (i ? ", " : "") << "[" << spec_.obstacles[i].x << ", " << spec_.obstacles[i].y << ", "
+      << spec_.obstacles[i].radius << "]";
+  o << "],\n  \"min_obstacle_clearance\": [";
+  for (size_t i = 0; i < m_.obstacle_clearance.size(); ++i) {
+    o << (i ? ", " : "");
+    WriteJson(o, m_.obstacle_clearance[i]);
+  }
   o << "],\n";
-  o << "  \"min_obstacle_clearance\": ";
-  arr(m_.obstacle_clearance);
-  o << ",\n  \"obstacles_passed\": " << (m_.obstacles_passed ? "true" : "false") << ",\n";
-  o << "  \"friction_ratio_max_true\": ";
-  arr(m_.friction_ratio_max_true);
-  o << ",\n  \"friction_ratio_max_solved\": ";
-  arr(m_.friction_ratio_max_solved);
-  o << ",\n  \"friction_exceed_time_s\": " << m_.friction_exceed_time_s << ",\n";
-  o << "  \"slip_events\": " << m_.slip_events << ",\n";
-  o << "  \"normal_force_min_solved\": " << m_.normal_force_min_solved << ",\n";
-  o << "  \"normal_force_min_true\": " << m_.normal_force_min_true << ",\n";
-  o << "  \"torque_limit_ratio_max\": " << m_.torque_limit_ratio_max << ",\n";
-  o << "  \"qp_fallbacks\": " << m_.qp_fallbacks << ",\n";
-  o << "  \"estimator_heading_rms_error\": " << m_.estimator_heading_rms_error << ",\n";
-  o << "  \"estimator_speed_rms_error\": " << m_.estimator_speed_rms_error << ",\n";
-  o << "  \"estimator_position_drift\": " << m_.estimator_position_drift << ",\n";
-  o << "  \"estimator_pelvis_velocity_rms_error\": " << m_.estimator_pelvis_velocity_rms_error << ",\n";
-  o << "  \"estimator_pelvis_velocity_max_error\": " << m_.estimator_pelvis_velocity_max_error << ",\n";
-  o << "  \"estimator_pelvis_orientation_rms_error\": " << m_.estimator_pelvis_orientation_rms_error << ",\n";
-  o << "  \"missed_deadlines\": " << m_.missed_deadlines << ",\n";
+  field("obstacles_passed", m_.obstacles_passed);
+  // The upright part's contact figures at the top level; the part after a fall apart.
+  WriteContactFiguresJson(m_.upright, "  ", true, o);
+  o << "  \"after_fall\": ";
+  if (m_.after_fall) {
+    o << "{\n";
+    WriteContactFiguresJson(*m_.after_fall, "    ", false, o);
+    o << "  },\n";
+  } else {
+    o << "null,\n";
+  }
+  field("estimator_heading_rms_error", m_.estimator_heading_rms_error);
+  field("estimator_speed_rms_error", m_.estimator_speed_rms_error);
+  field("estimator_position_drift", m_.estimator_position_drift);
+  field("estimator_pelvis_velocity_rms_error", m_.estimator_pelvis_velocity_rms_error);
+  field("estimator_pelvis_velocity_max_error", m_.estimator_pelvis_velocity_max_error);
+  field("estimator_pelvis_orientation_rms_error", m_.estimator_pelvis_orientation_rms_error);
+  field("late_commands", m_.late_commands);
+  field("realtime_overruns", m_.realtime_overruns);
+  field("missed_deadlines", m_.missed_deadlines);
+  field("simulated_steps", m_.simulated_steps);
   o << "  \"process_counters\": {";
   const char* process_sep = "";
   for (const auto& [process, counters] : m_.process_counters) {

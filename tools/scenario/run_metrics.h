@@ -1,11 +1,13 @@
-// Everything a scenario run is judged by, accumulated from the ground truth, the estimates and the controller's
-// debug output, sampled every 10 ms of simulated time; written as metrics.json and a CSV time series.
+// Everything a scenario run is judged by, from the ground truth, the estimates and the controller's debug output:
+// peaks and counts on every message (contact_figures.h), tracking figures on 10 ms samples; written as
+// metrics.json and a CSV time series. After a fall the judged figures stop at the fall time and what came after
+// is reported apart; a figure whose window never happened is absent (null), never a sentinel number.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,50 +18,51 @@
 #include <csb/process_status_t.hpp>
 #include <csb/robot_state_t.hpp>
 
+#include "contact_figures.h"
 #include "scenario.h"
 
 namespace csb::scenario {
 
 struct RunMetrics {
   double sim_time_s = 0, wall_time_s = 0, realtime_factor = 0;
+  std::string scene_file;  // the MJCF scene the run simulated (render draws it)
   bool fell = false;
-  double fall_time_s = -1;
-  double pelvis_height_error_max = 0;      // |z - z(0)|, m
-  double board_displacement_max = 0;       // |(x, y) - (x, y)(0)| of the board centre, m
-  double rise_time_s = -1;                 // first time the speed reached 90 % of the desired speed
-  double speed_rms_error_after_rise = 0;   // m/s
-  double speed_rms_error_last_10s = 0;     // m/s
-  double mean_speed_last_10s = 0;
-  double lateral_drift_max = 0;            // |x - x(0)|, m
-  double heading_rms_error = 0;            // after the turn starts (circle) or throughout (sinusoid), rad
-  double path_error_rms = 0;               // |x - x_d(y)|, m
-  std::vector<double> obstacle_clearance;  // min distance board footprint - obstacle surface, m
+  std::optional<double> fall_time_s;
+  // Until the fall (or the end):
+  double pelvis_height_error_max = 0;  // |z - z(0)|, m
+  double board_displacement_max = 0;   // |(x, y) - (x, y)(0)| of the board centre, m
+  double lateral_drift_max = 0;        // |x - x(0)|, m
+  // Speed is signed, along the board's heading, forward positive: xd cos(theta) + yd sin(theta) (ground truth).
+  std::optional<double> rise_time_s;   // first time the speed reached 90 % of a positive desired speed
+  std::optional<double> speed_rms_error_after_rise;  // m/s
+  // The last 10 s before the run's real end (the fall time when it fell); null when the run was shorter.
+  std::optional<double> speed_window_start_s;
+  std::optional<double> speed_rms_error_last_10s;  // m/s
+  std::optional<double> mean_speed_last_10s;
+  std::optional<double> heading_rms_error;  // after the turn starts (circle) or throughout (sinusoid), rad
+  std::optional<double> path_error_rms;     // |x - x_d(y)|, m (velocity, obstacles)
+  std::vector<std::optional<double>> obstacle_clearance;  // min distance board footprint - obstacle surface, m
   bool obstacles_passed = false;
-  std::array<double, 4> friction_ratio_max_true{};    // |f_t| / f_n from the simulated contact forces
-  std::array<double, 4> friction_ratio_max_solved{};  // the balance QP's forces
-  double friction_exceed_time_s = -1;     // first time a true ratio reached the scenario's mu (0.98 mu): sliding
-  int slip_events = 0;                    // 10 ms samples with a true ratio at or above 0.98 mu
-  double normal_force_min_solved = 1e9;
-  double normal_force_min_true = 1e9;  // after the first second, once the springs have taken the weight
-  double torque_limit_ratio_max = 0;      // max |tau_k| / limit_k
-  int qp_fallbacks = 0;
-  double estimator_heading_rms_error = 0, estimator_speed_rms_error = 0, estimator_position_drift = 0;
-  double estimator_pelvis_velocity_rms_error = 0, estimator_pelvis_velocity_max_error = 0;  // m/s, 3-D
-  double estimator_pelvis_orientation_rms_error = 0;  // rad, angle of the relative rotation
+  ContactFigures upright;                   // until the fall, or the whole run
+  std::optional<ContactFigures> after_fall;  // from the fall to the end of the run
+  std::optional<double> estimator_heading_rms_error, estimator_speed_rms_error, estimator_position_drift;
+  std::optional<double> estimator_pelvis_velocity_rms_error, estimator_pelvis_velocity_max_error;  // m/s, 3-D
+  std::optional<double> estimator_pelvis_orientation_rms_error;  // rad, angle of the relative rotation
   double pelvis_z0 = 0;
   // The processes' own counters, latest of each (sim_bridge, controller, estimator).
   std::map<std::string, std::map<std::string, int64_t>> process_counters;
-  // Steps the simulator took without the controller's answer to the step before (sim_bridge's stale_commands)
-  // plus steps it started late against the 2 kHz wall clock (realtime_overruns): 0 in lockstep by construction.
-  int64_t missed_deadlines = 0;
+  // sim_bridge's: steps taken without the controller's answer to the step before (commands_late) and steps started
+  // late against the 2 kHz wall clock (realtime_overruns); missed_deadlines is their sum. 0 in lockstep.
+  int64_t late_commands = 0, realtime_overruns = 0, missed_deadlines = 0, simulated_steps = 0;
 };
 
 class MetricsAccumulator {
  public:
   explicit MetricsAccumulator(const ScenarioSpec& spec);
+  void SetSceneFile(const std::string& path) { m_.scene_file = path; }
   void OnTruth(const ground_truth_t& t);
-  void OnDebug(const controller_debug_t& d) { debug_ = d; }
-  void OnCommand(const motor_command_t& c) { command_ = c; }
+  void OnDebug(const controller_debug_t& d);
+  void OnCommand(const motor_command_t& c);
   void OnBoardEstimate(const board_state_t& b) { board_est_ = b; have_est_ = true; }
   void OnRobotEstimate(const robot_state_t& r) { robot_est_ = r; have_robot_est_ = true; }
   void OnStatus(const process_status_t& s);
@@ -71,10 +74,20 @@ class MetricsAccumulator {
   std::string ToJson() const;
 
  private:
+  struct SpeedSample {
+    double time, speed;
+  };
+  bool AfterFall(int64_t utime) const { return m_.fell && utime * 1e-6 >= *m_.fall_time_s; }
+  ContactFiguresAccumulator& ContactsAt(int64_t utime) { return AfterFall(utime) ? after_fall_ : upright_; }
+  void DetectFall(const ground_truth_t& t);
   void Sample(const ground_truth_t& t);
+  void SampleEstimates(const ground_truth_t& t, double speed);
+  void WriteCsvRow(const ground_truth_t& t, double speed, double heading_d, double x_d);
+  void FinishSpeedWindow();
 
   ScenarioSpec spec_;
   RunMetrics m_;
+  ContactFiguresAccumulator upright_, after_fall_;
   controller_debug_t debug_{};
   motor_command_t command_{};
   board_state_t board_est_{};
@@ -86,11 +99,15 @@ class MetricsAccumulator {
   bool started_ = false;
   double x0_ = 0, y0_ = 0;
   int64_t next_sample_us_ = 0;
-  double speed_sq_after_rise_ = 0, speed_sq_last10_ = 0, speed_sum_last10_ = 0, heading_sq_ = 0, path_sq_ = 0;
-  int n_after_rise_ = 0, n_last10_ = 0, n_heading_ = 0, n_path_ = 0;
+  std::vector<SpeedSample> speeds_;  // 10 ms samples until the fall, for the window taken from the real end
+  double speed_sq_after_rise_ = 0, heading_sq_ = 0, path_sq_ = 0;
+  int n_after_rise_ = 0, n_heading_ = 0, n_path_ = 0;
   double est_heading_sq_ = 0, est_speed_sq_ = 0;
   int n_est_ = 0;
   FILE* csv_ = nullptr;
 };
+
+// Speed along the board's heading, forward positive (ground truth).
+double SignedBoardSpeed(const ground_truth_t& t);
 
 }  // namespace csb::scenario

@@ -1,5 +1,7 @@
 #include "scenario_runner.h"
 
+#include "report_directory.h"
+
 #include <sched.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -11,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <memory>
 #include <vector>
 
@@ -116,57 +119,50 @@ void EnterRealtimeScheduling(int priority) {
                  priority, std::strerror(errno));
 }
 
-}  // namespace
+// A process of the run, with the name the report gives it and its log.
+struct RunProcess {
+  std::string name, log;
+  std::unique_ptr<ChildProcess> child;
+};
 
-int RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetrics* out) {
-  ::mkdir(o.out_dir.c_str(), 0755);
-  if (o.realtime) EnterRealtimeScheduling(o.realtime_priority);
-  MetricsAccumulator metrics(spec);
-  if (!metrics.OpenCsv(o.out_dir + "/timeseries.csv")) {
-    std::fprintf(stderr, "scenario: cannot write to '%s'\n", o.out_dir.c_str());
-    return 2;
-  }
-  std::string controller_config;
-  try {
-    controller_config = WriteControllerConfig(o, spec);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "scenario: controller config '%s': %s\n", o.controller_config.c_str(), e.what());
-    return 2;
-  }
-  lcm::LCM lcm(o.lcm_url);
-  if (!lcm.good()) {
-    std::fprintf(stderr, "scenario: cannot open LCM at %s\n", o.lcm_url.c_str());
-    return 2;
-  }
-  Operator op(&lcm, spec, &metrics);
+RunProcess Start(const std::string& name, const std::vector<std::string>& argv, const std::string& out_dir) {
+  RunProcess p{name, out_dir + "/" + name + ".log", nullptr};
+  p.child = std::make_unique<ChildProcess>(argv, p.log);
+  return p;
+}
 
-  std::vector<std::unique_ptr<ChildProcess>> helpers;
-  if (o.record_log)
-    helpers.push_back(std::make_unique<ChildProcess>(
-        std::vector<std::string>{"/usr/bin/lcm-logger", "--lcm-url=" + o.lcm_url, "-q", "-f", o.out_dir + "/run.lcmlog"},
-        o.out_dir + "/lcm-logger.log"));
-  const bool faults = !o.fault_proxy_args.empty();
-  if (faults) {
-    std::vector<std::string> proxy = {o.build_dir + "/tools/fault_proxy/fault_proxy", "--lcm-url", o.lcm_url,
-                                      "--summary", o.out_dir + "/fault_proxy.json"};
-    proxy.insert(proxy.end(), o.fault_proxy_args.begin(), o.fault_proxy_args.end());
-    helpers.push_back(std::make_unique<ChildProcess>(proxy, o.out_dir + "/fault_proxy.log"));
+// Says which process failed and what it last said; returns the runner's exit code for it. A process that refused
+// its own arguments or files (exit 2) makes the run a bad configuration (e.g. a bad --fault-proxy argument).
+RunOutcome ReportFailure(const RunProcess& p, int rc) {
+  std::string said = LastLogLine(p.log);
+  if (said.empty()) said = "(nothing in " + p.log + ")";
+  if (!p.child->started()) {
+    std::fprintf(stderr, "scenario: cannot run %s: %s\n", p.name.c_str(), std::strerror(p.child->exec_error()));
+    return kBadConfiguration;
   }
-  std::vector<std::string> est = {o.build_dir + "/estimator/estimator", "--lcm-url", o.lcm_url};
-  if (o.from_truth) est.push_back("--from-truth");
-  if (faults) est.insert(est.end(), {"--input-channel-prefix", "FAULT_"});
-  helpers.push_back(std::make_unique<ChildProcess>(est, o.out_dir + "/estimator.log"));
-  const char* mode = spec.name == "stand" || spec.name == "push" ? "stand" : "ride";
-  std::vector<std::string> ctl = {o.build_dir + "/controller/controller", "--lcm-url", o.lcm_url, "--config",
-                                  controller_config, "--mode", mode};
-  if (faults) ctl.insert(ctl.end(), {"--state-channel-prefix", "FAULT_"});
-  if (!o.snakeboard_params.empty()) ctl.insert(ctl.end(), {"--snakeboard-params", o.snakeboard_params});
-  helpers.push_back(std::make_unique<ChildProcess>(ctl, o.out_dir + "/controller.log"));
-  usleep(300000);  // let the subscribers join the group before the first sample
-  op.PublishFor(0.0);
+  std::fprintf(stderr, "scenario: %s exited with %d: %s\n", p.name.c_str(), rc, said.c_str());
+  return rc == 2 ? kBadConfiguration : kProcessFailed;
+}
 
+// The first of the helpers that is no longer running, or nullptr.
+const RunProcess* FirstStopped(std::vector<RunProcess>& helpers, int* rc) {
+  for (RunProcess& h : helpers) {
+    if (!h.child->Running()) {
+      *rc = h.child->Wait(0);
+      return &h;
+    }
+  }
+  return nullptr;
+}
+
+void StopAll(std::vector<RunProcess>& helpers) {
+  for (auto& h : helpers) h.child->Signal(SIGINT);
+  for (auto& h : helpers) h.child->Wait(3);
+}
+
+std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOptions& o, const std::string& scene) {
   std::vector<std::string> sim = {o.build_dir + "/sim_bridge/sim_bridge", o.realtime ? "--realtime" : "--lockstep",
-                                  "--lcm-url", o.lcm_url, "--scene", o.model_dir + "/" + spec.scene,
+                                  "--lcm-url", o.lcm_url, "--scene", scene,
                                   "--duration", Fmt(spec.duration_s), "--seed", std::to_string(spec.seed)};
   if (!o.noise) sim.push_back("--no-noise");
   // The feet meet the pads with the scenario's friction in the simulation too, not only in the controller.
@@ -176,45 +172,151 @@ int RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetrics* ou
   if (spec.push_start_s >= 0)
     sim.insert(sim.end(), {"--push", Fmt(spec.push_start_s) + "," + Fmt(spec.push_duration_s) + ",0," +
                                          Fmt(spec.push_force_y) + ",0"});
+  return sim;
+}
+
+std::vector<RunProcess> StartHelpers(const ScenarioSpec& spec, const RunnerOptions& o,
+                                     const std::string& controller_config) {
+  std::vector<RunProcess> helpers;
+  if (o.record_log)
+    helpers.push_back(Start("lcm-logger",
+                            {"/usr/bin/lcm-logger", "--lcm-url=" + o.lcm_url, "-q", "-f", o.out_dir + "/run.lcmlog"},
+                            o.out_dir));
+  const bool faults = !o.fault_proxy_args.empty();
+  if (faults) {
+    std::vector<std::string> proxy = {o.build_dir + "/tools/fault_proxy/fault_proxy", "--lcm-url", o.lcm_url,
+                                      "--summary", o.out_dir + "/fault_proxy.json"};
+    proxy.insert(proxy.end(), o.fault_proxy_args.begin(), o.fault_proxy_args.end());
+    helpers.push_back(Start("fault_proxy", proxy, o.out_dir));
+  }
+  std::vector<std::string> est = {o.build_dir + "/estimator/estimator", "--lcm-url", o.lcm_url};
+  if (o.from_truth) est.push_back("--from-truth");
+  if (faults) est.insert(est.end(), {"--input-channel-prefix", "FAULT_"});
+  helpers.push_back(Start("estimator", est, o.out_dir));
+  const char* mode = spec.name == "stand" || spec.name == "push" ? "stand" : "ride";
+  std::vector<std::string> ctl = {o.build_dir + "/controller/controller", "--lcm-url", o.lcm_url, "--config",
+                                  controller_config, "--mode", mode};
+  if (faults) ctl.insert(ctl.end(), {"--state-channel-prefix", "FAULT_"});
+  if (!o.snakeboard_params.empty()) ctl.insert(ctl.end(), {"--snakeboard-params", o.snakeboard_params});
+  helpers.push_back(Start("controller", ctl, o.out_dir));
+  return helpers;
+}
+
+void PrintProgress(const ScenarioSpec& spec, const Operator& op) {
+  const ground_truth_t& t = op.truth();
+  std::fprintf(stderr, "[%s] t = %5.1f / %.0f s  speed %.2f m/s  board (%.2f, %.2f)  pelvis z %.3f m\n",
+               spec.name.c_str(), op.sim_time(), spec.duration_s, SignedBoardSpeed(t), t.board_planar[0],
+               t.board_planar[1], t.pelvis_position[2]);
+}
+
+void DrawFigures(const RunnerOptions& o) {
+  if (o.plot_script.empty() || access(o.plot_script.c_str(), R_OK) != 0) return;
+  const std::string cmd = "'" + o.plot_script + "' '" + o.out_dir + "' > '" + o.out_dir + "/plot.log' 2>&1";
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "scenario: plotting failed, see plot.log\n");
+}
+
+}  // namespace
+
+RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetrics* out) {
+  std::string error;
+  if (!PrepareReportDirectory(o.out_dir, o.overwrite, &error)) {
+    std::fprintf(stderr, "scenario: %s\n", error.c_str());
+    return kBadConfiguration;
+  }
+  const std::string scene = o.model_dir + "/" + spec.scene;
+  if (access(scene.c_str(), R_OK) != 0) {
+    std::fprintf(stderr, "scenario: no scene file '%s'\n", scene.c_str());
+    return kBadConfiguration;
+  }
+  if (o.realtime) EnterRealtimeScheduling(o.realtime_priority);
+  MetricsAccumulator metrics(spec);
+  metrics.SetSceneFile(scene);
+  if (!metrics.OpenCsv(o.out_dir + "/timeseries.csv")) {
+    std::fprintf(stderr, "scenario: cannot write to '%s'\n", o.out_dir.c_str());
+    return kBadConfiguration;
+  }
+  std::string controller_config;
+  try {
+    controller_config = WriteControllerConfig(o, spec);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scenario: controller config '%s': %s\n", o.controller_config.c_str(), e.what());
+    return kBadConfiguration;
+  }
+  lcm::LCM lcm(o.lcm_url);
+  if (!lcm.good()) {
+    std::fprintf(stderr, "scenario: cannot open LCM at %s\n", o.lcm_url.c_str());
+    return kProcessFailed;
+  }
+  Operator op(&lcm, spec, &metrics);
+
+  std::vector<RunProcess> helpers = StartHelpers(spec, o, controller_config);
+  usleep(300000);  // let the subscribers join the group before the first sample
+  int rc = 0;
+  // A helper that refused its arguments has stopped by now: said at once, not after sim_bridge's give-up time.
+  if (const RunProcess* stopped = FirstStopped(helpers, &rc)) {
+    StopAll(helpers);
+    return ReportFailure(*stopped, rc);
+  }
+  op.PublishFor(0.0);
+
   const int64_t start_us = MonotonicMicros();
-  ChildProcess sim_process(sim, o.out_dir + "/sim_bridge.log");
+  RunProcess sim = Start("sim_bridge", SimBridgeArgs(spec, o, scene), o.out_dir);
   int64_t last_progress = start_us;
-  while (sim_process.Running()) {
+  bool stopped_after_fall = false;
+  const RunProcess* failed = nullptr;
+  while (sim.child->Running()) {
     HandleAvailable(&lcm, 5);
     const int64_t now = MonotonicMicros();
     if (!o.quiet && now - last_progress > 2000000) {
       last_progress = now;
-      const ground_truth_t& t = op.truth();
-      std::fprintf(stderr, "[%s] t = %5.1f / %.0f s  speed %.2f m/s  board (%.2f, %.2f)  pelvis z %.3f m\n",
-                   spec.name.c_str(), op.sim_time(), spec.duration_s,
-                   std::hypot(t.board_planar_rate[0], t.board_planar_rate[1]), t.board_planar[0], t.board_planar[1],
-                   t.pelvis_position[2]);
+      PrintProgress(spec, op);
     }
-    if (metrics.fell() && op.sim_time() > metrics.metrics().fall_time_s + 1.0) {
-      sim_process.Signal(SIGTERM);  // the run is decided: no need to simulate the fall to the end
+    if (!stopped_after_fall && metrics.fell() && op.sim_time() > *metrics.metrics().fall_time_s + 1.0) {
+      stopped_after_fall = true;
+      sim.child->Signal(SIGTERM);  // the run is decided: no need to simulate the fall to the end
+    }
+    if ((failed = FirstStopped(helpers, &rc))) {
+      sim.child->Signal(SIGTERM);
+      break;
     }
   }
-  const int sim_rc = sim_process.Wait(5);
+  const int sim_rc = sim.child->Wait(5);
   const double wall = (MonotonicMicros() - start_us) * 1e-6;
   for (int i = 0; i < 50; ++i) HandleAvailable(&lcm, 2);
-  for (auto& h : helpers) h->Signal(SIGINT);
-  for (auto& h : helpers) h->Wait(3);
+  // sim_bridge stopping early (its peer gone) is usually a helper's failure: that one is named.
+  if (!failed && sim_rc != 0 && !stopped_after_fall) failed = FirstStopped(helpers, &rc);
+  StopAll(helpers);
+  if (failed) return ReportFailure(*failed, rc);
+  if (!sim.child->started() || (sim_rc != 0 && !stopped_after_fall)) return ReportFailure(sim, sim_rc);
+  if (!op.have_truth()) {
+    std::fprintf(stderr, "scenario: the simulation produced no data; see %s\n", sim.log.c_str());
+    return kProcessFailed;
+  }
   metrics.Finish(wall);
   std::ofstream(o.out_dir + "/metrics.json") << metrics.ToJson();
   *out = metrics.metrics();
-  if (!o.plot_script.empty() && access(o.plot_script.c_str(), R_OK) == 0) {
-    const std::string cmd = "'" + o.plot_script + "' '" + o.out_dir + "' > '" + o.out_dir + "/plot.log' 2>&1";
-    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "scenario: plotting failed, see plot.log\n");
+  DrawFigures(o);
+  return metrics.fell() ? kCompletedFell : kCompletedUpright;
+}
+
+std::string SummaryLine(const ScenarioSpec& spec, const RunnerOptions& o, const RunMetrics& m) {
+  char buf[512];
+  std::string ending = "stayed up";
+  if (m.fell) {
+    std::snprintf(buf, sizeof buf, "FELL at %.2f s", *m.fall_time_s);
+    ending = buf;
   }
-  if (!op.have_truth()) {
-    std::fprintf(stderr, "scenario: the simulation produced no data; see %s/sim_bridge.log\n", o.out_dir.c_str());
-    return 3;
-  }
-  if (sim_rc != 0 && !metrics.fell()) {
-    std::fprintf(stderr, "scenario: sim_bridge exited with %d; see %s/sim_bridge.log\n", sim_rc, o.out_dir.c_str());
-    return 3;
-  }
-  return 0;
+  const double steps = static_cast<double>(std::max<int64_t>(m.simulated_steps, 1));
+  std::snprintf(buf, sizeof buf,
+                "%s: %.1f s simulated, %s, missed deadlines %lld, late commands %lld (%.1f %% of %lld steps), "
+                "realtime factor %.2f%s\nreport: %s",
+                spec.name.c_str(), m.sim_time_s, ending.c_str(), static_cast<long long>(m.missed_deadlines),
+                static_cast<long long>(m.late_commands), 100.0 * m.late_commands / steps,
+                static_cast<long long>(m.simulated_steps), m.realtime_factor,
+                o.realtime && m.missed_deadlines > 0 ? " (real-time: the loop missed deadlines, see missed_deadlines)"
+                                                     : "",
+                o.out_dir.c_str());
+  return buf;
 }
 
 }  // namespace csb::scenario

@@ -14,7 +14,8 @@ namespace csb::scenario {
 struct RunnerOptions {
   std::string build_dir;       // where sim_bridge/, estimator/, controller/ binaries are
   std::string model_dir;       // models/
-  std::string out_dir;         // report directory (created)
+  std::string out_dir;         // report directory (created; refused when it holds anything, unless overwrite)
+  bool overwrite = false;      // a report directory that holds files: the runner's own files in it replaced
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::string controller_config;  // controller YAML; the scenario's mu is written into a copy of it
   std::string plot_script;     // python script that draws the report's figures; empty: no plots
@@ -30,7 +31,18 @@ struct RunnerOptions {
   std::vector<std::string> fault_proxy_args;
 };
 
-// Returns the process exit code: 0 when the run completed (whatever its metrics), non-zero when it could not run.
-int RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, RunMetrics* metrics);
+// How a run ended, as the runner's exit code.
+enum RunOutcome : int {
+  kCompletedUpright = 0,  // the report is written
+  kCompletedFell = 1,     // the report is written; metrics.json says when
+  kBadConfiguration = 2,  // bad flags or files (the report directory, the controller config, a missing binary)
+  kProcessFailed = 3,     // a process of the run failed: named on stderr with its last error line
+};
+
+// Runs the scenario and writes the report directory.
+RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, RunMetrics* metrics);
+
+// The console line of a finished run: how it ended (the fall time), the missed deadlines and the late commands.
+std::string SummaryLine(const ScenarioSpec& spec, const RunnerOptions& options, const RunMetrics& metrics);
 
 }  // namespace csb::scenario

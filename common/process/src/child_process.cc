@@ -1,5 +1,6 @@
 #include "csb/process/child_process.h"
 
+#include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -15,8 +16,18 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // A close-on-exec pipe tells the parent whether execv succeeded: it closes empty on success and carries the
+  // child's errno on failure, so started() is false for a binary that could not be run.
+  int exec_pipe[2];
+  if (pipe2(exec_pipe, O_CLOEXEC) != 0) return;
   pid_ = fork();
+  if (pid_ < 0) {
+    close(exec_pipe[0]);
+    close(exec_pipe[1]);
+    return;
+  }
   if (pid_ == 0) {
+    close(exec_pipe[0]);
     if (!log_path.empty()) {
       const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (fd >= 0) {
@@ -26,7 +37,23 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
       }
     }
     execv(args[0], args.data());
+    const int err = errno;
+    if (write(exec_pipe[1], &err, sizeof err) < 0) _exit(127);
     _exit(127);
+  }
+  close(exec_pipe[1]);
+  int err = 0;
+  ssize_t n;
+  do {
+    n = read(exec_pipe[0], &err, sizeof err);
+  } while (n < 0 && errno == EINTR);
+  close(exec_pipe[0]);
+  if (n > 0) {
+    exec_errno_ = err;
+    Wait(5.0);  // reap the child that could not exec
+    started_ = false;
+  } else {
+    started_ = true;
   }
 }
 

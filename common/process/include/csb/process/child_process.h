@@ -16,7 +16,10 @@ class ChildProcess {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
-  bool started() const { return pid_ > 0; }
+  // True when argv[0] was executed; false when fork or execv failed (exec_error() then says why).
+  bool started() const { return started_; }
+  // errno of the failed execv (e.g. ENOENT), 0 when it succeeded.
+  int exec_error() const { return exec_errno_; }
   bool Running();
   // Waits up to timeout_s; returns the exit code, 128 + signal if killed by one, or -1 on timeout.
   int Wait(double timeout_s);
@@ -27,6 +30,8 @@ class ChildProcess {
   pid_t pid_ = -1;
   int exit_code_ = -1;
   bool reaped_ = false;
+  bool started_ = false;
+  int exec_errno_ = 0;
 };
 
 // Reads a whole text file (e.g. a child's log), empty if missing.

@@ -1,0 +1,3 @@
+add_executable(test_child_process test_child_process.cc)
+target_link_libraries(test_child_process PRIVATE csb_process GTest::gtest_main)
+gtest_discover_tests(test_child_process TEST_PREFIX process.)

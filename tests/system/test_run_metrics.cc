@@ -1,0 +1,193 @@
+// The scenario report's figures on synthetic message streams: peaks between two report samples are caught, QP
+// failures are counted apart from fallbacks, a fall splits the figures, windows that never happened are null.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <csb/cassie_joints.h>
+
+#include "run_metrics.h"
+
+namespace csb::scenario {
+namespace {
+
+constexpr int64_t kTickUs = 500;  // 2 kHz
+
+// Cassie upright on a board rolling at `speed` along its heading theta, all four points loaded with 100 N and a
+// tangential force giving the friction ratio `ratio`.
+ground_truth_t Truth(int64_t utime, double speed, double ratio = 0.1, double theta = M_PI / 2) {
+  ground_truth_t t{};
+  t.utime = utime;
+  t.pelvis_position[2] = 1.0;
+  t.pelvis_orientation[0] = 1.0;
+  t.board_planar[2] = theta;
+  t.board_planar_rate[0] = speed * std::cos(theta);
+  t.board_planar_rate[1] = speed * std::sin(theta);
+  for (int i = 0; i < 4; ++i) {
+    t.foot_force[3 * i] = 100.0 * ratio;
+    t.foot_force[3 * i + 2] = 100.0;
+    t.foot_in_contact[i] = true;
+  }
+  return t;
+}
+
+controller_debug_t Debug(int64_t utime, int8_t qp_status = 0, double ratio = 0.2, double fn = 50.0) {
+  controller_debug_t d{};
+  d.utime = utime;
+  d.qp_status = qp_status;
+  for (int i = 0; i < 4; ++i) d.friction_ratio[i] = ratio, d.normal_force[i] = fn;
+  return d;
+}
+
+motor_command_t Command(int64_t utime, double torque_ratio) {
+  motor_command_t c{};
+  c.utime = utime;
+  for (int k = 0; k < kNumMotors; ++k) c.torque[k] = torque_ratio * kMotorTorqueLimit[k];
+  return c;
+}
+
+ScenarioSpec Velocity(double duration_s) {
+  ScenarioSpec s = NamedScenario("velocity");
+  s.duration_s = duration_s;
+  return s;
+}
+
+// Plays `seconds` of ticks at a constant speed; `at_tick` may alter each tick's messages.
+template <typename F>
+void Play(MetricsAccumulator* m, int64_t from_us, double seconds, double speed, F at_tick) {
+  for (int64_t u = from_us; u < from_us + static_cast<int64_t>(seconds * 1e6); u += kTickUs) {
+    ground_truth_t t = Truth(u, speed);
+    controller_debug_t d = Debug(u);
+    motor_command_t c = Command(u, 0.3);
+    at_tick(u, &t, &d, &c);
+    m->OnTruth(t);
+    m->OnCommand(c);
+    m->OnDebug(d);
+  }
+}
+void Play(MetricsAccumulator* m, int64_t from_us, double seconds, double speed) {
+  Play(m, from_us, seconds, speed, [](int64_t, ground_truth_t*, controller_debug_t*, motor_command_t*) {});
+}
+
+TEST(RunMetrics, PeaksBetweenReportSamplesAreCaught) {
+  MetricsAccumulator m(Velocity(2.0));
+  // One tick, off the 10 ms sample grid, with a friction ratio, a QP ratio and a torque far above the rest.
+  Play(&m, 0, 2.0, 0.5, [](int64_t u, ground_truth_t* t, controller_debug_t* d, motor_command_t* c) {
+    if (u != 1001500) return;
+    *t = Truth(u, 0.5, 0.7);
+    *d = Debug(u, 0, 0.55, 21.0);
+    *c = Command(u, 0.9);
+  });
+  m.Finish(1.0);
+  const ContactFigures& f = m.metrics().upright;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(f.friction_ratio_max_true[i].value(), 0.7, 1e-9);
+    EXPECT_NEAR(f.friction_ratio_max_solved[i].value(), 0.55, 1e-9);
+  }
+  EXPECT_NEAR(f.normal_force_min_solved.value(), 21.0, 1e-9);
+  EXPECT_NEAR(f.torque_limit_ratio_max.value(), 0.9, 1e-9);
+  EXPECT_EQ(f.debug_messages, 4000);
+  EXPECT_EQ(f.commands, 4000);
+}
+
+TEST(RunMetrics, QpFallbacksAndFailuresAreCountedApart) {
+  MetricsAccumulator m(Velocity(1.0));
+  Play(&m, 0, 1.0, 0.5, [](int64_t u, ground_truth_t*, controller_debug_t* d, motor_command_t*) {
+    if (u % 100000 == 500) d->qp_status = 1;  // 10 fallbacks
+    if (u % 250000 == 1000) d->qp_status = 2;  // 4 failures
+  });
+  m.Finish(1.0);
+  EXPECT_EQ(m.metrics().upright.qp_fallbacks, 10);
+  EXPECT_EQ(m.metrics().upright.qp_failures, 4);
+}
+
+TEST(RunMetrics, SlipIsCountedInEpisodesAndTimeAtTheCone) {
+  ScenarioSpec spec = Velocity(3.0);
+  spec.friction_coefficient = 0.8;
+  MetricsAccumulator m(spec);
+  // Two episodes at the cone (0.98 mu = 0.784): 0.1 s from 1.0 s and 0.2 s from 2.0 s.
+  Play(&m, 0, 3.0, 0.5, [](int64_t u, ground_truth_t* t, controller_debug_t*, motor_command_t*) {
+    if ((u >= 1000000 && u < 1100000) || (u >= 2000000 && u < 2200000)) *t = Truth(u, 0.5, 0.79);
+  });
+  m.Finish(1.0);
+  const ContactFigures& f = m.metrics().upright;
+  EXPECT_EQ(f.slip_events, 2);
+  EXPECT_NEAR(f.slip_time_s, 0.3, 2e-3);
+  ASSERT_EQ(f.slip_episodes.size(), 2u);
+  EXPECT_NEAR(f.slip_episodes[0][0], 1.0, 1e-9);
+  EXPECT_NEAR(f.slip_episodes[0][1], 1.0995, 1e-9);
+  EXPECT_NEAR(f.slip_episodes[1][0], 2.0, 1e-9);
+  EXPECT_NEAR(f.slip_episodes[1][1], 2.1995, 1e-9);
+  EXPECT_NEAR(f.friction_exceed_time_s.value(), 1.0, 1e-9);
+  EXPECT_FALSE(m.metrics().after_fall.has_value());
+}
+
+TEST(RunMetrics, AFallSplitsTheFiguresAndTheWindowEndsAtIt) {
+  MetricsAccumulator m(Velocity(30.0));
+  Play(&m, 0, 12.0, 0.5);
+  // At 12 s the pelvis drops 0.4 m (a fall); after it the feet slide and the board rolls on at 2 m/s.
+  Play(&m, 12000000, 1.0, 2.0, [](int64_t u, ground_truth_t* t, controller_debug_t* d, motor_command_t*) {
+    *t = Truth(u, 2.0, 0.79);
+    t->pelvis_position[2] = 0.6;
+    d->qp_status = 2;
+  });
+  m.Finish(1.0);
+  const RunMetrics& r = m.metrics();
+  ASSERT_TRUE(r.fell);
+  EXPECT_NEAR(r.fall_time_s.value(), 12.0, 1e-9);
+  EXPECT_EQ(r.upright.slip_events, 0);
+  EXPECT_EQ(r.upright.qp_failures, 0);
+  EXPECT_NEAR(r.upright.friction_ratio_max_true[0].value(), 0.1, 1e-9);
+  ASSERT_TRUE(r.after_fall.has_value());
+  EXPECT_EQ(r.after_fall->slip_events, 1);
+  EXPECT_EQ(r.after_fall->qp_failures, 2000);
+  EXPECT_NEAR(r.after_fall->duration_s, 1.0, 1e-3);
+  // The speed window is the 10 s before the fall: the 2 m/s after it is not in it.
+  EXPECT_NEAR(r.speed_window_start_s.value(), 2.0, 1e-9);
+  EXPECT_NEAR(r.mean_speed_last_10s.value(), 0.5, 1e-9);
+  EXPECT_NEAR(r.speed_rms_error_last_10s.value(), 0.0, 1e-9);
+}
+
+TEST(RunMetrics, ARunShorterThanItsWindowHasNoWindowAndAnUnreachedSpeedHasNoRiseTime) {
+  ScenarioSpec spec = Velocity(30.0);
+  spec.desired_speed = 0.5;
+  MetricsAccumulator m(spec);
+  Play(&m, 0, 5.0, 0.2);  // never reaches 0.45 m/s, and only 5 s of run
+  m.Finish(1.0);
+  const YAML::Node j = YAML::Load(m.ToJson());
+  EXPECT_TRUE(j["rise_time_s"].IsNull());
+  EXPECT_TRUE(j["speed_rms_error_after_rise"].IsNull());
+  EXPECT_TRUE(j["mean_speed_last_10s"].IsNull());
+  EXPECT_TRUE(j["speed_rms_error_last_10s"].IsNull());
+  EXPECT_TRUE(j["fall_time_s"].IsNull());
+  EXPECT_TRUE(j["after_fall"].IsNull());
+  EXPECT_FALSE(j["fell"].as<bool>());
+}
+
+TEST(RunMetrics, FiguresOfAMessageThatNeverCameAreNull) {
+  MetricsAccumulator m(NamedScenario("stand"));
+  for (int64_t u = 0; u < 2000000; u += kTickUs) m.OnTruth(Truth(u, 0.0));  // no debug, no command
+  m.Finish(1.0);
+  const YAML::Node j = YAML::Load(m.ToJson());
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(j["friction_ratio_max_solved"][i].IsNull());
+  EXPECT_TRUE(j["normal_force_min_solved"].IsNull());
+  EXPECT_TRUE(j["torque_limit_ratio_max"].IsNull());
+  EXPECT_EQ(j["debug_messages"].as<int>(), 0);
+  EXPECT_NEAR(j["normal_force_min_true"].as<double>(), 100.0, 1e-9);
+}
+
+TEST(RunMetrics, SpeedIsSignedAlongTheBoardsHeading) {
+  // Heading +y, rolling towards -y: backwards.
+  EXPECT_NEAR(SignedBoardSpeed(Truth(0, -0.3)), -0.3, 1e-12);
+  // Heading 30 degrees, rolling forward at 0.4 m/s.
+  EXPECT_NEAR(SignedBoardSpeed(Truth(0, 0.4, 0.1, M_PI / 6)), 0.4, 1e-12);
+  MetricsAccumulator m(Velocity(12.0));
+  Play(&m, 0, 12.0, -0.5);  // a board running away backwards is slow, not fast
+  m.Finish(1.0);
+  EXPECT_NEAR(m.metrics().mean_speed_last_10s.value(), -0.5, 1e-9);
+  EXPECT_FALSE(m.metrics().rise_time_s.has_value());
+}
+
+}  // namespace
+}  // namespace csb::scenario

@@ -1,0 +1,39 @@
+// Small JSON writers for the scenario report: optional values are written as null, never as a sentinel number.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace csb::scenario {
+
+inline void WriteJson(std::ostream& o, double v) { o << v; }
+inline void WriteJson(std::ostream& o, int v) { o << v; }
+inline void WriteJson(std::ostream& o, int64_t v) { o << v; }
+inline void WriteJson(std::ostream& o, bool v) { o << (v ? "true" : "false"); }
+inline void WriteJson(std::ostream& o, const std::string& v) {
+  o << '"';
+  for (char c : v) {
+    if (c == '"' || c == '\\') o << '\\';
+    o << c;
+  }
+  o << '"';
+}
+template <typename T>
+void WriteJson(std::ostream& o, const std::optional<T>& v) {
+  if (v) WriteJson(o, *v);
+  else o << "null";
+}
+template <typename T, size_t N>
+void WriteJson(std::ostream& o, const std::array<T, N>& a) {
+  o << "[";
+  for (size_t i = 0; i < N; ++i) {
+    if (i) o << ", ";
+    WriteJson(o, a[i]);
+  }
+  o << "]";
+}
+
+}  // namespace csb::scenario
