@@ -3,6 +3,15 @@ if(TARGET scenario)
   add_executable(test_run_metrics test_run_metrics.cc test_report_directory.cc)
   target_link_libraries(test_run_metrics PRIVATE csb_scenario yaml-cpp GTest::gtest_main)
   gtest_discover_tests(test_run_metrics TEST_PREFIX system.)
+  # The runner's exit codes: bad flags, a reused report directory, a failing process (a second or two each).
+  add_executable(test_scenario_runner_exits test_scenario_runner_exits.cc)
+  target_compile_definitions(test_scenario_runner_exits PRIVATE CSB_SCENARIO="$<TARGET_FILE:scenario>"
+    CSB_SIM_BRIDGE="$<TARGET_FILE:sim_bridge>" CSB_ESTIMATOR="$<TARGET_FILE:estimator>")
+  target_link_libraries(test_scenario_runner_exits PRIVATE csb_process GTest::gtest_main)
+  add_dependencies(test_scenario_runner_exits scenario)
+  set_target_properties(test_scenario_runner_exits PROPERTIES CROSSCOMPILING_EMULATOR ${CSB_NETNS})
+  gtest_discover_tests(test_scenario_runner_exits TEST_PREFIX system. PROPERTIES TIMEOUT 120
+    DISCOVERY_TIMEOUT 30)
   add_executable(test_scenarios test_scenarios.cc)
   target_compile_definitions(test_scenarios PRIVATE CSB_SCENARIO="$<TARGET_FILE:scenario>")
   target_link_libraries(test_scenarios PRIVATE csb_process yaml-cpp GTest::gtest_main)

@@ -57,7 +57,8 @@ TEST(ReportDirectory, AFileInThePlaceOfTheDirectoryIsRefused) {
 
 TEST(ReportDirectory, TheLastLogLineSkipsTrailingBlankLines) {
   const std::string f = FreshDir("log") + ".log";
-  std::ofstream(f) << "starting\nfault_proxy: --drop: 2 is not in [0, 1]\n\n  \n";
+  std::ofstream(f) << "starting\nfault_proxy: --drop: 2 is not in [0, 1]\n"
+                    << "Run with --help for more information.\n\n  \n";
   EXPECT_EQ(LastLogLine(f), "fault_proxy: --drop: 2 is not in [0, 1]");
   EXPECT_EQ(LastLogLine(f + ".missing"), "");
 }

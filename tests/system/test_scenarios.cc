@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -21,12 +22,15 @@ namespace csb {
 namespace {
 
 // Runs the scenario and returns its metrics; the runner's exit code must say how the run ended (0 upright,
-// 1 fell).
+// 1 fell). CSB_TEST_CONTROLLER_CONFIG, when set, runs every case with that controller config instead: how these
+// tests are shown to fail against a broken controller (docs/tools.md, "Acceptance tests").
 YAML::Node RunScenario(const std::string& name, const std::vector<std::string>& extra = {}) {
   const std::string out = ::testing::TempDir() + "scenario_" + name + "_" + std::to_string(getpid());
   std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", out, "--overwrite", "--no-plots", "--no-log",
                                    "--quiet"};
   argv.insert(argv.end(), extra.begin(), extra.end());
+  if (const char* config = std::getenv("CSB_TEST_CONTROLLER_CONFIG"))
+    argv.insert(argv.end(), {"--controller-config", config});
   process::ChildProcess runner(argv, out + ".log");
   const int rc = runner.Wait(900);
   const std::string logs = process::ReadFile(out + ".log") + process::ReadFile(out + "/sim_bridge.log") +
@@ -128,11 +132,13 @@ TEST(System, SinusoidWithoutLeanExceedsTheFrictionCone) {
   ASSERT_TRUE(m);
   const double mu = m["friction_coefficient"].as<double>();
   EXPECT_GE(Max(m["friction_ratio_max_true"]), 0.98 * mu);  // measured 1.0 mu, before the fall
-  EXPECT_GT(m["slip_events"].as<int>(), 0);                  // measured NOLEAN_EVENTS episodes before the fall
-  const double first_slip = m["friction_exceed_time_s"].as<double>();  // measured NOLEAN_FIRST s
+  EXPECT_GT(m["slip_events"].as<int>(), 0);                  // measured 5 episodes (14 ms) before the fall
+  ASSERT_FALSE(m["friction_exceed_time_s"].IsNull()) << "the feet never reached the cone before the fall";
+  const double first_slip = m["friction_exceed_time_s"].as<double>();  // measured 0.09 s, as the turn starts
   if (m["fell"].as<bool>()) {
-    // The slip leads the fall by far more than a collapse takes (measured NOLEAN_GAP s: first slip 0.09 s, fall
-    // 1.51 s); a controller that lets Cassie collapse slides its feet only as it falls.
+    // The slip leads the fall by far more than a collapse takes (measured 1.42 s: first slip 0.09 s, fall
+    // 1.51 s); a controller that lets Cassie collapse (zero torque: fall at 0.26 s) slides its feet only as it
+    // falls, and that is in after_fall.
     EXPECT_LT(first_slip, m["fall_time_s"].as<double>() - 0.5);
     EXPECT_FALSE(m["after_fall"].IsNull());
   } else {

@@ -55,8 +55,11 @@ bool PrepareReportDirectory(const std::string& dir, bool overwrite, std::string*
 std::string LastLogLine(const std::string& path) {
   std::ifstream in(path);
   std::string line, last;
-  while (std::getline(in, line))
-    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (line.rfind("Run with --help", 0) == 0) continue;  // the flag parser's hint after its error line
+    last = line;
+  }
   return last;
 }
 

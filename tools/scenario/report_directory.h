@@ -10,7 +10,8 @@ namespace csb::scenario {
 // first, and anything else is left alone. Returns false with `error` set when the directory cannot be used.
 bool PrepareReportDirectory(const std::string& dir, bool overwrite, std::string* error);
 
-// The last non-empty line of a process's log (what it said before it stopped), empty when there is none.
+// The last non-empty line of a process's log (what it said before it stopped; the flag parser's "Run with --help"
+// hint skipped), empty when there is none.
 std::string LastLogLine(const std::string& path);
 
 }  // namespace csb::scenario

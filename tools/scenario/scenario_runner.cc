@@ -132,7 +132,8 @@ RunProcess Start(const std::string& name, const std::vector<std::string>& argv, 
 }
 
 // Says which process failed and what it last said; returns the runner's exit code for it. A process that refused
-// its own arguments or files (exit 2) makes the run a bad configuration (e.g. a bad --fault-proxy argument).
+// its own arguments or files (exit 2, or CLI11's 100-114 for a flag it could not parse) makes the run a bad
+// configuration (e.g. a bad --fault-proxy argument).
 RunOutcome ReportFailure(const RunProcess& p, int rc) {
   std::string said = LastLogLine(p.log);
   if (said.empty()) said = "(nothing in " + p.log + ")";
@@ -141,7 +142,8 @@ RunOutcome ReportFailure(const RunProcess& p, int rc) {
     return kBadConfiguration;
   }
   std::fprintf(stderr, "scenario: %s exited with %d: %s\n", p.name.c_str(), rc, said.c_str());
-  return rc == 2 ? kBadConfiguration : kProcessFailed;
+  const bool refused_its_flags = rc == 2 || (rc >= 100 && rc <= 114);
+  return refused_its_flags ? kBadConfiguration : kProcessFailed;
 }
 
 // The first of the helpers that is no longer running, or nullptr.
