@@ -67,6 +67,7 @@ class RenderTest(unittest.TestCase):
         expected = int(truth_duration(self.log) * FPS + 1e-6) + 1   # t = 0, 1/fps, ... up to the last sample
         self.assertEqual(frames, expected)
         self.assertIn(f"{expected} frames", self.result.stdout)
+        self.assertIn("scene_flat.xml", self.result.stdout, "the scene the run's report records")
 
     def test_frames_show_a_scene_that_moves(self):
         self.assertEqual(self.result.returncode, 0, self.result.stderr)
@@ -91,10 +92,29 @@ class RenderRefusesTest(unittest.TestCase):
                     m = board_sensors_t()
                     m.utime, m.seq = 500 * k, k
                     w.write("BOARD_SENSORS", m.encode(), 1000 + k)
+            scene = os.path.join(tool_paths.SOURCE_DIR, "models", "scene_flat.xml")
+            result = subprocess.run([RENDER, log, "--out", video, "--scene", scene], capture_output=True, text=True,
+                                    timeout=60, env=headless_env())
+            self.assertEqual(result.returncode, 2)
+            self.assertIn("no SIM_GROUND_TRUTH", result.stderr)
+            self.assertFalse(os.path.exists(video))
+
+    def test_the_scene_comes_from_the_runs_report(self):
+        with tempfile.TemporaryDirectory() as d:
+            log, video = os.path.join(d, "run.lcmlog"), os.path.join(d, "run.mp4")
+            open(log, "wb").close()
+            # No report beside the log and no --scene: refused, never a guessed scene.
             result = subprocess.run([RENDER, log, "--out", video], capture_output=True, text=True, timeout=60,
                                     env=headless_env())
             self.assertEqual(result.returncode, 2)
-            self.assertIn("no SIM_GROUND_TRUTH", result.stderr)
+            self.assertIn("--scene", result.stderr)
+            # The report names the scene the run used: that one is loaded (here it is gone, and render says so).
+            with open(os.path.join(d, "metrics.json"), "w") as f:
+                f.write('{"scenario": "obstacles", "scene_file": "/nonexistent/scene_obstacles.xml"}\n')
+            result = subprocess.run([RENDER, log, "--out", video], capture_output=True, text=True, timeout=60,
+                                    env=headless_env())
+            self.assertEqual(result.returncode, 2)
+            self.assertIn("/nonexistent/scene_obstacles.xml", result.stderr)
             self.assertFalse(os.path.exists(video))
 
 

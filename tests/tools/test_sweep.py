@@ -78,16 +78,29 @@ class SweepTest(unittest.TestCase):
         fallen = os.path.join(copy, "runs", rows[0]["id"], "metrics.json")
         with open(fallen) as f:
             metrics = json.load(f)
-        metrics["fell"], metrics["fall_time_s"] = True, 0.7
+        # As the runner reports a fall: exit 1, the report written; its figures are not the upright runs'.
+        metrics["fell"], metrics["fall_time_s"], metrics["pelvis_height_error_max"] = True, 0.7, 99.0
         with open(fallen, "w") as f:
             json.dump(metrics, f)
+        with open(os.path.join(copy, "runs", rows[0]["id"], "exit_code"), "w") as f:
+            f.write("1\n")
         result = subprocess.run([SWEEP, "--collect", copy], capture_output=True, text=True, timeout=60)
-        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.returncode, 1, result.stderr)  # not every run completed upright
         changed = {r["id"]: r for r in read_csv(os.path.join(copy, "runs.csv"))}
         self.assertEqual(changed[rows[0]["id"]]["success"], "0")
         self.assertEqual(changed[rows[0]["id"]]["fall_time_s"], "0.7")
         before = sum(r["success"] == "1" for r in rows)
-        self.assertEqual(int(read_csv(os.path.join(copy, "summary.csv"))[0]["successes"]), before - 1)
+        summary = read_csv(os.path.join(copy, "summary.csv"))[0]
+        self.assertEqual(int(summary["successes"]), before - 1)
+        self.assertEqual(int(summary["falls"]), 1)
+        self.assertEqual(float(summary["fall_time_s_mean"]), 0.7)
+        # The fallen run is apart: the mean is the other run's value alone (or absent if it fell too).
+        other = changed[rows[1]["id"]]
+        if other["success"] == "1":
+            self.assertAlmostEqual(float(summary["pelvis_height_error_max"]),
+                                   float(other["pelvis_height_error_max"]), places=3)
+        else:
+            self.assertEqual(summary["pelvis_height_error_max"], "")
 
 
 @unittest.skipUnless(os.access(SCENARIO, os.X_OK), "scenario runner not built")

@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "render: %s\n", error.c_str());
     return 4;
   }
-  std::printf("%zu frames, %dx%d at %.6g fps, %.2f s of the run: %s\n", frames.qpos.size(), width, height, fps,
-              frames.duration, out_path.c_str());
+  std::printf("%zu frames, %dx%d at %.6g fps, %.2f s of the run in %s: %s\n", frames.qpos.size(), width, height,
+              fps, frames.duration, scene.c_str(), out_path.c_str());
   return 0;
 }

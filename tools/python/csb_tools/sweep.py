@@ -13,7 +13,8 @@ import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
 LCM_BASE_PORT = 7667
-# Metrics summarised per setting (mean over the runs that wrote metrics.json; lists count by their largest item).
+# Metrics summarised per setting: the mean over the runs that completed upright (a fallen run's figures describe a
+# different run, and are reported apart: how many fell, and when); lists count by their largest item.
 SUMMARY_METRICS = ["speed_rms_error_last_10s", "heading_rms_error", "path_error_rms", "pelvis_height_error_max",
                    "friction_ratio_max_true", "slip_events", "qp_fallbacks", "realtime_factor"]
 RUN_COLUMNS = (["id", "scenario", "mu", "board_mass", "noise", "seed", "exit_code", "success", "fell", "fall_time_s"]
@@ -86,9 +87,11 @@ def run_jobs(lines, runs, parallel, progress=sys.stderr):
 
 def describe(run_dir):
     row = run_row({"id": "", "scenario": "", "mu": None, "board_mass": None, "noise": "", "seed": 0, "dir": run_dir})
-    if row["exit_code"] != 0:
-        return f"failed (exit {row['exit_code']}, see {run_dir}/sweep.log)"
-    return "success" if row["success"] else f"fell at {row['fall_time_s']} s"
+    if row["success"]:
+        return "success"
+    if row["fell"] and row["exit_code"] == 1:
+        return f"fell at {row['fall_time_s']} s"
+    return f"failed (exit {row['exit_code']}, see {run_dir}/sweep.log)"
 
 
 def read_exit_code(run_dir):
@@ -108,14 +111,17 @@ def read_metrics(run_dir):
 
 
 def metric_value(metrics, key):
+    """A number of metrics.json, None when absent or null (a window that never happened)."""
     value = metrics.get(key) if metrics else None
     if isinstance(value, list):
-        value = max(value) if value else None
+        numbers = [v for v in value if isinstance(v, (int, float)) and not isinstance(v, bool)]
+        value = max(numbers) if numbers else None
     return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else None
 
 
 def run_row(run):
-    """One run: a success is a run that exited 0, wrote metrics.json and did not fall."""
+    """One run: a success is a run that exited 0, wrote metrics.json and did not fall (the runner exits 1 after a
+    fall, with the report written)."""
     exit_code = read_exit_code(run["dir"])
     metrics = read_metrics(run["dir"])
     fell = bool(metrics.get("fell")) if metrics else None
@@ -129,19 +135,24 @@ def run_row(run):
 
 
 def summarise(rows):
-    """One row per setting (scenario, mu, board mass, noise): runs, successes, success rate, the mean of each
-    metric."""
+    """One row per setting (scenario, mu, board mass, noise): runs, successes, success rate, the falls apart (how
+    many, the mean fall time), the runs that did not complete, and the mean of each metric over the successes."""
     groups = {}
     for row in rows:
         groups.setdefault((row["scenario"], row["mu"], row["board_mass"], row["noise"]), []).append(row)
     table = []
     for (scenario, mu, mass, noise), members in groups.items():
+        fallen = [r for r in members if r["fell"] and r["exit_code"] == 1]
         out = {"scenario": scenario, "mu": mu, "board_mass": mass, "noise": noise, "runs": len(members),
-               "successes": sum(r["success"] for r in members)}
+               "successes": sum(r["success"] for r in members), "falls": len(fallen)}
+        out["failed"] = out["runs"] - out["successes"] - out["falls"]
         out["success_rate"] = out["successes"] / out["runs"]
         out["seeds"] = " ".join(str(r["seed"]) for r in members)
+        fall_times = [r["fall_time_s"] for r in fallen if r["fall_time_s"] is not None]
+        out["fall_time_s_mean"] = sum(fall_times) / len(fall_times) if fall_times else None
+        upright = [r for r in members if r["success"]]
         for key in SUMMARY_METRICS:
-            values = [r[key] for r in members if r[key] is not None and math.isfinite(r[key])]
+            values = [r[key] for r in upright if r[key] is not None and math.isfinite(r[key])]
             out[key] = sum(values) / len(values) if values else None
         table.append(out)
     return table
@@ -172,8 +183,8 @@ def write_markdown(path, rows, columns, title):
             f.write("| " + " | ".join(fmt(row[c]) for c in columns) + " |\n")
 
 
-SUMMARY_COLUMNS = (["scenario", "mu", "board_mass", "noise", "runs", "successes", "success_rate", "seeds"]
-                   + SUMMARY_METRICS)
+SUMMARY_COLUMNS = (["scenario", "mu", "board_mass", "noise", "runs", "successes", "success_rate", "falls",
+                    "fall_time_s_mean", "failed", "seeds"] + SUMMARY_METRICS)
 
 
 def collect(out_dir):
