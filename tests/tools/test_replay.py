@@ -135,6 +135,40 @@ class ReplayProcessesTest(ReplayTestBase):
             self.assertTrue(set(answered) <= played, f"{channel} answers samples that were not replayed")
         self.assertIn("STATUS_estimator", events)
         self.assertIn("STATUS_controller", events)
+        # It says what it played and that nothing was lost.
+        self.assertIn(f"CASSIE_OUTPUT: played {samples}, heard {samples}, lost 0", done.stderr)
+        self.assertIn(f"{samples} of {samples} robot samples answered by the fresh controller, 0 lost", done.stderr)
+
+    def test_faster_than_the_robot_is_refused_with_the_reason(self):
+        write_field_log(self.log, 10)
+        done = self.replay("--speed", "2")
+        self.assertEqual(done.returncode, 2, done.stderr)
+        self.assertIn("above x1 the bus loses samples", done.stderr)
+
+
+class ReplayLossCountTest(ReplayTestBase):
+    """replay_check, the count behind replay's last lines, on a recording that lost messages."""
+
+    def test_lost_inputs_and_unanswered_samples_are_counted_and_fail(self):
+        from csb_tools import replay_check
+        write_field_log(self.log, 100)
+        with lcm_log.LogWriter(self.record) as w:
+            for k in range(100):
+                if k % 10 == 3:
+                    continue  # the bus lost every tenth robot sample: nobody answered it
+                w.write(channels.ROBOT_OUTPUT, robot_output(k).encode(), k)
+                if k % 25 != 0:  # and the controller skipped four more
+                    command = motor_command_t()
+                    command.sample_seq = k
+                    w.write(channels.MOTOR_COMMAND, command.encode(), k)
+        lines, lost = replay_check.check(self.log, self.record, processes=True)
+        text = "\n".join(lines)
+        self.assertIn("CASSIE_OUTPUT: played 100, heard 90, lost 10", text)
+        self.assertIn("BOARD_SENSORS: played 100, heard 0, lost 100", text)
+        self.assertIn("86 of 100 robot samples answered by the fresh controller, 14 lost (14.0 %)", text)
+        self.assertEqual(lost, 10 + 100 + 100 + 2 + 14)
+        self.assertEqual(replay_check.main([self.log, self.record, "--processes"]), 1)
+        self.assertEqual(replay_check.main([self.log, self.log]), 0)  # a recording that heard everything
 
 
 if __name__ == "__main__":

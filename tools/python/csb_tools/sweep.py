@@ -40,7 +40,7 @@ def job_line(run, out_dir, root, build, duration, netns=True, extra_args=()):
     run_dir = os.path.join(os.path.abspath(out_dir), "runs", run["id"])
     url = f"udpm://239.255.76.67:{LCM_BASE_PORT + 1 + run['index'] % 20000}?ttl=0"
     cmd = [os.path.join(build, "tools", "scenario"), run["scenario"], "--out", run_dir, "--seed", str(run["seed"]),
-           "--lcm-url", url, "--no-plots", "--no-log", "--quiet"]
+           "--lcm-url", url, "--no-plots", "--no-log", "--quiet", "--overwrite"]  # the run's dir holds sweep.log
     if netns:
         cmd.insert(0, os.path.join(root, "tests", "run_in_netns.sh"))
     if duration:
