@@ -49,6 +49,27 @@ class PlotTest(unittest.TestCase):
             self.assert_figure(os.path.join(lean, name))
         self.assertFalse(os.path.exists(os.path.join(no_lean, "path.png")))
 
+    def test_fallen_run_with_absent_windows_plots_and_marks_the_fall(self):
+        import json
+        from csb_tools import figures
+        run = synthetic_report.write_report(os.path.join(self.dir.name, "fell"), duration_s=8)
+        path = os.path.join(run, "metrics.json")
+        with open(path) as f:
+            metrics = json.load(f)
+        metrics.update({"fell": True, "fall_time_s": 5.0, "speed_rms_error_last_10s": None,
+                        "heading_rms_error": None, "after_fall": {"slip_events": 3}})
+        with open(path, "w") as f:
+            json.dump(metrics, f)
+        done = self.plot(run)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        for name in SINGLE_RUN:
+            self.assert_figure(os.path.join(run, name))
+        self.assertEqual(figures.fall_time(report.Report(run)), 5.0)
+        metrics["fell"] = False
+        with open(path, "w") as f:
+            json.dump(metrics, f)
+        self.assertIsNone(figures.fall_time(report.Report(run)))
+
     def test_out_directory_receives_the_figures(self):
         run = synthetic_report.write_report(os.path.join(self.dir.name, "run"), duration_s=3)
         out = os.path.join(self.dir.name, "figures")

@@ -42,6 +42,21 @@ def _board_outline(x, y, theta):
     return [x + c * u - s * v for u, v in corners], [y + s * u + c * v for u, v in corners]
 
 
+def fall_time(report):
+    """The run's fall time from metrics.json, None when it stayed up."""
+    t = report.metrics.get("fall_time_s")
+    return float(t) if report.metrics.get("fell") and isinstance(t, (int, float)) else None
+
+
+def _mark_fall(ax, report, color="0.5"):
+    """Shades what came after the fall: the report's figures stop there (metrics.json's after_fall is apart)."""
+    t = fall_time(report)
+    if t is None:
+        return
+    ax.axvline(t, color=color, linestyle="-.", linewidth=1, label=f"fell at {t:.2f} s")
+    ax.axvspan(t, ax.get_xlim()[1], color=color, alpha=0.15, linewidth=0)
+
+
 def path_figure(report, out_dir):
     """Board centre in the ground plane, the board drawn at intervals (front axle marked), the desired lateral path
     x_d(y) when there is one, the estimator's track, and the obstacles. A run mostly along y is drawn with y across
@@ -80,7 +95,8 @@ def path_figure(report, out_dir):
 
 
 def speed_figure(report, out_dir):
-    """Fig. 5: board speed against the desired speed."""
+    """Fig. 5: board speed against the desired speed. Speed is signed, along the board's heading, forward positive
+    (ground truth: xd cos(theta) + yd sin(theta)): a board rolling backwards reads below zero."""
     c = report.columns
     if not report.has("t", "speed") or report.rows == 0:
         return None
@@ -91,7 +107,9 @@ def speed_figure(report, out_dir):
     if report.has("est_speed"):
         ax.plot(c["t"], c["est_speed"], color="C2", linestyle=":", label="estimate")
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("speed [m/s]")
+    ax.set_ylabel("speed along the heading [m/s]")
+    ax.axhline(0.0, color="k", linewidth=0.5)
+    _mark_fall(ax, report)
     _title_with(ax, "Speed", report, "speed_rms_error_last_10s", "rms error, last 10 s: {:.3f} m/s")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
@@ -117,6 +135,7 @@ def heading_figure(report, out_dir):
         ax.plot(c["t"], unwrap(c["est_theta"]), color="C2", linestyle=":", label="estimate")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("heading [rad]")
+    _mark_fall(ax, report)
     _title_with(ax, "Heading", report, "heading_rms_error", "rms error: {:.3f} rad")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
@@ -144,6 +163,9 @@ def friction_figure(report, out_dir, no_lean=None):
                 tops += _trace(ax, n["t"], n[f"fr_true_{i}"], "no lean", "C3")
         if mu is not None:
             ax.axhline(mu, color="k", linestyle="--", linewidth=1, label=f"mu = {mu:g}")
+        _mark_fall(ax, report)
+        if no_lean is not None:
+            _mark_fall(ax, no_lean, color="C3")
         ax.set_ylabel(f"{FOOT_NAMES[i]}\n|f_t|/f_n", fontsize=8)
         ax.grid(True, alpha=0.3)
     # Near lift-off f_n -> 0 and the ratio shoots up; keep the axis on the range that matters around mu.
