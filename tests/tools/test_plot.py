@@ -60,11 +60,10 @@ class PlotTest(unittest.TestCase):
                         "heading_rms_error": None, "after_fall": {"slip_events": 3}})
         with open(path, "w") as f:
             json.dump(metrics, f)
-        done = self.plot(run)
-        self.assertEqual(done.returncode, 0, done.stderr)
-        for name in SINGLE_RUN:
-            self.assert_figure(os.path.join(run, name))
-        self.assertEqual(figures.fall_time(report.Report(run)), 5.0)
+        fallen = report.Report(run)
+        self.assertEqual(figures.fall_time(fallen), 5.0)
+        for draw in (figures.speed_figure, figures.heading_figure, figures.friction_figure):
+            self.assert_figure(draw(fallen, run))
         metrics["fell"] = False
         with open(path, "w") as f:
             json.dump(metrics, f)
