@@ -97,7 +97,9 @@ def make_fig7(sim, out, half_length):
         run = run_sim(sim, os.path.join(out, f"fig7_{'up' if incline > 0 else 'down'}.csv"), INCLINE_GAIT + common)
         passive = run_sim(sim, os.path.join(out, f"fig7_{'up' if incline > 0 else 'down'}_passive.csv"),
                           ["--gait", "drive", "--a", "0,0,0"] + common)
-        plot_path(axes[0][col], run, half_length, f"{title}: incline {incline:+.3f} rad, +x uphill")
+        # The ground tilts about y by the incline: +x climbs when it is positive and descends when it is negative.
+        slope_of_x = "uphill" if incline > 0 else "downhill"
+        plot_path(axes[0][col], run, half_length, f"{title}: incline {incline:+.3f} rad, +x {slope_of_x}")
         ax = axes[1][col]
         ax.plot(run["t"], run["x"], label="drive gait")
         ax.plot(passive["t"], passive["x"], "--", label="no gait (rolls with gravity)")
