@@ -8,6 +8,7 @@
 #include <csb/cassie_joints.h>
 
 #include "run_metrics.h"
+#include "scenario_runner.h"
 
 namespace csb::scenario {
 namespace {
@@ -187,6 +188,37 @@ TEST(RunMetrics, SpeedIsSignedAlongTheBoardsHeading) {
   m.Finish(1.0);
   EXPECT_NEAR(m.metrics().mean_speed_last_10s.value(), -0.5, 1e-9);
   EXPECT_FALSE(m.metrics().rise_time_s.has_value());
+}
+
+}  // namespace
+}  // namespace csb::scenario
+
+namespace csb::scenario {
+namespace {
+
+TEST(SummaryLine, AFallGivesItsTimeAndAMissedDeadlineIsNeverHidden) {
+  RunnerOptions o;
+  o.out_dir = "reports/x";
+  RunMetrics m;
+  m.sim_time_s = 2.5;
+  m.fell = true;
+  m.fall_time_s = 1.5125;
+  m.simulated_steps = 4000;
+  std::string line = SummaryLine(NamedScenario("sinusoid"), o, m);
+  EXPECT_NE(line.find("FELL at 1.51 s"), std::string::npos) << line;
+  EXPECT_EQ(line.find("stayed up"), std::string::npos) << line;
+  // Real time with a quarter of the commands late: the line says so next to "stayed up".
+  o.realtime = true;
+  m.fell = false;
+  m.fall_time_s.reset();
+  m.late_commands = 1000;
+  m.realtime_overruns = 20;
+  m.missed_deadlines = 1020;
+  line = SummaryLine(NamedScenario("stand"), o, m);
+  EXPECT_NE(line.find("stayed up"), std::string::npos) << line;
+  EXPECT_NE(line.find("missed deadlines 1020"), std::string::npos) << line;
+  EXPECT_NE(line.find("late commands 1000 (25.0 % of 4000 steps)"), std::string::npos) << line;
+  EXPECT_NE(line.find("the loop missed deadlines"), std::string::npos) << line;
 }
 
 }  // namespace
