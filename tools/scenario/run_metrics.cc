@@ -91,9 +91,17 @@ void MetricsAccumulator::OnCommand(const motor_command_t& c) {
   ContactsAt(c.utime).OnCommand(c);
 }
 
+// Judged on the pelvis above the board, not above the world's origin: on a slope the ground itself falls away.
+double MetricsAccumulator::HeightAboveBoard(const ground_truth_t& t) {
+  const double h = t.pelvis_position[2] - t.board_position[2];
+  if (!started_height_) started_height_ = true, height_above_board0_ = h;
+  return h;
+}
+
 void MetricsAccumulator::DetectFall(const ground_truth_t& t) {
+  const double h = HeightAboveBoard(t);
   if (m_.fell) return;
-  if (t.pelvis_position[2] < m_.pelvis_z0 - 0.3 || Tilt(t.pelvis_orientation) > 0.7) {
+  if (h < height_above_board0_ - 0.3 || Tilt(t.pelvis_orientation) > 0.7) {
     m_.fell = true;
     m_.fall_time_s = t.utime * 1e-6;
   }
@@ -109,13 +117,16 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
   WriteCsvRow(t, speed, heading_d, x_d);
   if (m_.fell) return;  // what follows judges the run: it stops at the fall
 
-  m_.pelvis_height_error_max = std::max(m_.pelvis_height_error_max, std::fabs(t.pelvis_position[2] - m_.pelvis_z0));
+  m_.pelvis_height_error_max =
+      std::max(m_.pelvis_height_error_max, std::fabs(HeightAboveBoard(t) - height_above_board0_));
   m_.board_displacement_max = std::max(m_.board_displacement_max, std::hypot(x - x0_, y - y0_));
   m_.lateral_drift_max = std::max(m_.lateral_drift_max, std::fabs(x - x0_));
   if (IsRiding(spec_)) {
-    speeds_.push_back({time, speed});
+    const double desired = DesiredSpeed(spec_, time);
+    speeds_.push_back({time, speed, desired});
+    speed_steps_.Add(time, speed, desired);
     if (!m_.rise_time_s && spec_.desired_speed > 0 && speed >= 0.9 * spec_.desired_speed) m_.rise_time_s = time;
-    const double e = speed - spec_.desired_speed;
+    const double e = speed - desired;
     if (m_.rise_time_s) speed_sq_after_rise_ += e * e, ++n_after_rise_;
   }
   if ((spec_.name == "circle" && time > spec_.turn_start_s) || spec_.name == "sinusoid") {
@@ -159,7 +170,7 @@ void MetricsAccumulator::WriteCsvRow(const ground_truth_t& t, double speed, doub
   const double time = t.utime * 1e-6;
   std::fprintf(csv_, "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", time,
                t.board_planar[0], t.board_planar[1], t.board_planar[2], t.board_planar[3], t.board_planar[4],
-               t.board_planar[5], speed, IsRiding(spec_) ? spec_.desired_speed : 0.0, heading_d, x_d,
+               t.board_planar[5], speed, IsRiding(spec_) ? DesiredSpeed(spec_, time) : 0.0, heading_d, x_d,
                t.pelvis_position[2], Tilt(t.pelvis_orientation), board_est_.x, board_est_.y, board_est_.theta,
                board_est_.speed);
   const std::array<double, 4>& ratio = (m_.fell ? after_fall_ : upright_).last_true_ratio();
@@ -196,7 +207,7 @@ void MetricsAccumulator::FinishSpeedWindow() {
   int n = 0;
   for (const SpeedSample& s : speeds_) {
     if (s.time < start - 1e-9) continue;
-    const double e = s.speed - spec_.desired_speed;
+    const double e = s.speed - s.desired;
     sum += s.speed, sq += e * e, ++n;
   }
   if (n == 0) return;
@@ -210,6 +221,7 @@ void MetricsAccumulator::Finish(double wall_time_s) {
   m_.realtime_factor = wall_time_s > 0 ? m_.sim_time_s / wall_time_s : 0;
   m_.speed_rms_error_after_rise = Rms(speed_sq_after_rise_, n_after_rise_);
   FinishSpeedWindow();
+  if (!speeds_.empty()) speed_steps_.Finish(m_.fell ? *m_.fall_time_s : speeds_.back().time);
   m_.heading_rms_error = Rms(heading_sq_, n_heading_);
   m_.path_error_rms = Rms(path_sq_, n_path_);
   m_.estimator_heading_rms_error = Rms(est_heading_sq_, n_est_);
@@ -235,6 +247,7 @@ std::string MetricsAccumulator::ToJson() const {
   field("lean", spec_.lean);
   field("friction_coefficient", spec_.friction_coefficient);
   field("desired_speed", spec_.desired_speed);
+  field("slope", spec_.slope);
   field("time", m_.sim_time_s);
   field("wall_time_s", m_.wall_time_s);
   field("realtime_factor", m_.realtime_factor);
@@ -281,6 +294,7 @@ std::string MetricsAccumulator::ToJson() const {
   field("realtime_overruns", m_.realtime_overruns);
   field("missed_deadlines", m_.missed_deadlines);
   field("simulated_steps", m_.simulated_steps);
+  o << "  \"speed_steps\": " << speed_steps_.ToJson() << ",\n";
   o << "  \"process_counters\": {";
   const char* process_sep = "";
   for (const auto& [process, counters] : m_.process_counters) {

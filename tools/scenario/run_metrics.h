@@ -20,6 +20,7 @@
 
 #include "contact_figures.h"
 #include "scenario.h"
+#include "speed_steps.h"
 
 namespace csb::scenario {
 
@@ -75,10 +76,11 @@ class MetricsAccumulator {
 
  private:
   struct SpeedSample {
-    double time, speed;
+    double time, speed, desired;
   };
   bool AfterFall(int64_t utime) const { return m_.fell && utime * 1e-6 >= *m_.fall_time_s; }
   ContactFiguresAccumulator& ContactsAt(int64_t utime) { return AfterFall(utime) ? after_fall_ : upright_; }
+  double HeightAboveBoard(const ground_truth_t& t);
   void DetectFall(const ground_truth_t& t);
   void Sample(const ground_truth_t& t);
   void SampleEstimates(const ground_truth_t& t, double speed);
@@ -105,6 +107,9 @@ class MetricsAccumulator {
   double est_heading_sq_ = 0, est_speed_sq_ = 0;
   int n_est_ = 0;
   FILE* csv_ = nullptr;
+  SpeedStepTracker speed_steps_{0.05};  // m/s band around each desired speed
+  bool started_height_ = false;
+  double height_above_board0_ = 0;
 };
 
 // Speed along the board's heading, forward positive (ground truth).
