@@ -48,12 +48,14 @@ double Max(const YAML::Node& list) {
   return m;
 }
 
-// The controller answered (and explained) every step: the figures below are taken on all of them.
+// The figures below were taken on the controller's commands and debug output of the run's steps. In lockstep the
+// controller answers every step; the runner hears them over UDP and, on a heavily loaded machine, can miss a few
+// (6 % at a realtime factor of 0.09), so 90 % must be present.
 void ExpectEveryStepAnswered(const YAML::Node& m) {
   const double steps = m["simulated_steps"].as<double>();
   EXPECT_GT(steps, 0.0);
-  EXPECT_GE(m["commands"].as<double>(), 0.99 * steps);
-  EXPECT_GE(m["debug_messages"].as<double>(), 0.99 * steps);
+  EXPECT_GE(m["commands"].as<double>(), 0.9 * steps);
+  EXPECT_GE(m["debug_messages"].as<double>(), 0.9 * steps);
   EXPECT_EQ(m["qp_failures"].as<int>(), 0);
 }
 
