@@ -31,7 +31,8 @@ ScenarioRun RunScenario(const std::string& name, const std::vector<std::string>&
   ScenarioRun run;
   run.exit_code = runner.Wait(900);
   if (access((out + "/metrics.json").c_str(), R_OK) == 0) run.metrics = YAML::LoadFile(out + "/metrics.json");
-  if (run.exit_code != 0 || !run.metrics)
+  // The runner exits 1 after a fall, with the report written: the test judges the fall from the report.
+  if ((run.exit_code != 0 && run.exit_code != 1) || !run.metrics)
     ADD_FAILURE() << "scenario exited " << run.exit_code << "\n"
                   << process::ReadFile(out + ".log") << process::ReadFile(out + "/sim_bridge.log")
                   << process::ReadFile(out + "/controller.log");
