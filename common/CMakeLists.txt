@@ -4,7 +4,7 @@ target_include_directories(csb_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(csb_common INTERFACE Eigen3::Eigen)
 
 # One library per concern, each in its own folder with include/csb/<area>/ and src/.
-foreach(sub lcm_util process snakeboard cassie_model)
+foreach(sub lcm_util process snakeboard path_planning cassie_model)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
