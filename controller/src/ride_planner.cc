@@ -12,6 +12,11 @@ double Wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 constexpr double kHipYawRange = 0.38;  // rad, inside the joint's +-0.39
 constexpr double kMaxPadSlip = 0.3;    // rad: beyond this the pad reading is not believed
+// On a path: the desired speed falls as sqrt(2 a d) over the last metres, so the board stops at the end.
+constexpr double kPathStopDeceleration = 0.08;  // m/s^2
+// The curvature feedforward looks this far ahead of the board (beyond the half period the means lag): the pads'
+// slew and the board's response to a steering change.
+constexpr double kSteeringLead = 0.3;  // s
 
 }  // namespace
 
@@ -45,6 +50,27 @@ void RidePlanner::AverageOverCycle(const board_state_t& b, double dt) {
   heading_d_.Push(theta_d_unwrapped_, window, dt);
   lateral_.Push(b.x, window, dt);
   lateral_d_.Push(lateral_d, window, dt);
+  position_y_.Push(b.y, window, dt);
+  speed_ = b.speed;
+}
+
+// The means stand for the middle of the last gait period: the board is projected onto the path from there, and the
+// curvature ahead is read half a period plus the steering's lead further on.
+void RidePlanner::PathErrors(double* heading_error, double* rate_error, double* lateral_term, double* curvature_ff) {
+  const double period = 2.0 * M_PI / s_.frequency;
+  tracking_ = path_.Track(lateral_.mean(), position_y_.mean(), lateral_.rate(), position_y_.rate(),
+                          speed_ * (0.5 * period + kSteeringLead));
+  *heading_error = Wrap(heading_.mean() - tracking_.heading);
+  *rate_error = heading_.rate() - tracking_.curvature * speed_;
+  // Left of the path (e > 0): turn right, as on the paper's x_d(y).
+  *lateral_term = std::clamp(s_.k_lateral * tracking_.cross_track + s_.d_lateral * tracking_.cross_track_rate,
+                             -s_.lateral_heading_max, s_.lateral_heading_max);
+  *curvature_ff = tracking_.curvature_ahead;
+}
+
+double RidePlanner::DesiredSpeed() const {
+  if (!path_.active() || path_.path().closed()) return cmd_.desired_speed;
+  return PathFollower::StopSpeed(cmd_.desired_speed, tracking_.remaining, kPathStopDeceleration);
 }
 
 // The steering offset c: eq. 20 on the heading; with the lateral loop on, the desired heading is bent towards the
@@ -52,7 +78,13 @@ void RidePlanner::AverageOverCycle(const board_state_t& b, double dt) {
 // slew-limited: the pads turn the wheel axles, and a step in c at speed is a step in the feet's lateral force.
 double RidePlanner::Offset(const board_state_t& b, double dt, bool active) {
   double c = 0.0;
-  if (active && (cmd_.heading_loop || cmd_.lateral_loop)) {
+  if (active && path_.active()) {
+    double heading_error = 0, rate_error = 0, lateral_term = 0, curvature = 0;
+    PathErrors(&heading_error, &rate_error, &lateral_term, &curvature);
+    // Feedforward: the steering whose turn (front pad +c, back pad -c: kappa = tan(c) / l) is the path's.
+    const double c_ff = std::atan(s_.half_axle_distance * curvature);
+    c = c_ff - s_.k_heading * (heading_error + lateral_term) - s_.d_heading * rate_error;
+  } else if (active && (cmd_.heading_loop || cmd_.lateral_loop)) {
     double heading_error = heading_.mean() - heading_d_.mean();
     const double rate_error = heading_.rate() - heading_d_.rate();
     if (cmd_.lateral_loop) {
@@ -89,7 +121,7 @@ void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, con
   if (active && cmd_.speed_loop) {
     // Eq. 19 with an integral of the speed error: the proportional law alone settles below the command, where
     // the gait's thrust balances the rolling losses. The integral only winds while the amplitude is not limited.
-    const double error = b.speed - cmd_.desired_speed;
+    const double error = b.speed - DesiredSpeed();
     const double proportional = -s_.kv * error;
     if (std::fabs(proportional + speed_integral_) < a_limit) speed_integral_ -= s_.ki_speed * error * dt;
     a_target = proportional + speed_integral_;

@@ -16,6 +16,7 @@
 
 #include "csb/controller/balance_controller.h"
 #include "csb/controller/cycle_average.h"
+#include "csb/controller/path_follower.h"
 #include "csb/controller/ride_settings.h"
 
 namespace csb::controller {
@@ -28,7 +29,10 @@ struct RideDebug {
 class RidePlanner {
  public:
   explicit RidePlanner(const RideSettings& s) : s_(s) {}
-  void SetOperatorCommand(const operator_command_t& cmd) { cmd_ = cmd, have_cmd_ = true; }
+  void SetOperatorCommand(const operator_command_t& cmd) {
+    cmd_ = cmd, have_cmd_ = true;
+    path_.SetPath(cmd);
+  }
   // One control tick at message time utime: fills the gait part of `ref` (heading fields are set by the caller).
   // hip_yaw: the measured hip-yaw angles (left, right), for the feet's slip on the pads.
   void Update(int64_t utime, bool riding, const board_state_t& board, const std::array<double, 2>& hip_yaw,
@@ -36,6 +40,11 @@ class RidePlanner {
 
  private:
   double Offset(const board_state_t& board, double dt, bool active);
+  // Heading and lateral errors in the frame of the operator's path (the X-Y loop generalised), and the curvature
+  // ahead as the steering's feedforward.
+  void PathErrors(double* heading_error, double* rate_error, double* lateral_term, double* curvature_ff);
+  // The operator's speed; on a path, falling to zero at its end.
+  double DesiredSpeed() const;
   double NoSlipAmplitude(double speed) const;
   void AverageOverCycle(const board_state_t& board, double dt);
 
@@ -48,6 +57,10 @@ class RidePlanner {
   std::array<double, 2> pad_slip_{};  // pad angle - (psi + hip yaw), per leg, low-passed
   // The steering loops act on means over one gait period, of the board and of the references alike.
   CycleAverage heading_, heading_d_, lateral_, lateral_d_;
+  CycleAverage position_y_;  // the board's world y, for the path frame (lateral_ holds x)
+  PathFollower path_;
+  PathTracking tracking_;
+  double speed_ = 0;
   double last_theta_ = 0, theta_unwrapped_ = 0, last_theta_d_ = 0, theta_d_unwrapped_ = 0;
   bool have_heading_ = false;
 };
