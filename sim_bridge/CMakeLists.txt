@@ -4,7 +4,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/initial_pose.cc)
   target_link_libraries(csb_initial_pose PUBLIC mujoco::mujoco csb_common PRIVATE Ceres::ceres)
 
   # The simulation and its loops; sim_bridge's main only wires them.
-  add_library(csb_sim_bridge cassie_board_sim.cc model_variation.cc sensor_model.cc sim_config.cc sim_loop.cc)
+  add_library(csb_sim_bridge cassie_board_sim.cc model_variation.cc sensor_model.cc sim_config.cc sim_loop.cc
+              scene_builder.cc)
   target_include_directories(csb_sim_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(csb_sim_bridge PUBLIC csb_initial_pose csb_lcm_util csb_lcmtypes mujoco::mujoco
                         PRIVATE yaml-cpp)

@@ -1,4 +1,7 @@
 // sim_bridge: Cassie on the snakeboard in MuJoCo, speaking the robot's messages over LCM.
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -11,6 +14,7 @@
 #include <csb/lcm_util/lcm_handle.h>
 
 #include "cassie_board_sim.h"
+#include "scene_builder.h"
 #include "sim_config.h"
 #include "sim_loop.h"
 
@@ -45,6 +49,9 @@ int main(int argc, char** argv) {
                  "initial heading (+y)")
       ->check(CLI::Range(-0.2, 0.2));
   app.add_flag("--viewer", viewer, "open the MuJoCo window (needs a display)");
+  std::string obstacles, scene_out;
+  app.add_option("--obstacles", obstacles, "spheres on the ground added to the scene: X,Y,R;X,Y,R;... (m)");
+  app.add_option("--write-scene", scene_out, "where the scene with the obstacles is written (default: in /tmp)");
   CLI11_PARSE(app, argc, argv);
   if (realtime) options.lockstep = false;
   if (viewer) {
@@ -66,6 +73,17 @@ int main(int argc, char** argv) {
   }
 
   std::string error;
+  if (!obstacles.empty()) {
+    std::vector<csb::SceneObstacle> spheres;
+    if (scene_out.empty()) scene_out = "/tmp/sim_bridge_scene_" + std::to_string(getpid()) + ".xml";
+    const double slope = std::isnan(variation.slope) ? 0.0 : variation.slope;
+    if (!csb::ParseSceneObstacles(obstacles, &spheres, &error) ||
+        !csb::WriteSceneWithObstacles(scene, spheres, slope, scene_out, &error)) {
+      std::fprintf(stderr, "sim_bridge: --obstacles: %s\n", error.c_str());
+      return 2;
+    }
+    scene = scene_out;
+  }
   auto sim = csb::CassieBoardSim::Load(scene, &error);
   if (!sim || !sim->ApplyVariation(variation, &error) || !sim->ResetToStandingPose(&error)) {
     std::fprintf(stderr, "sim_bridge: %s\n", error.c_str());

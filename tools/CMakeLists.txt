@@ -8,9 +8,10 @@ install(TARGETS pd_hold RUNTIME DESTINATION bin)
 
 if(TARGET controller AND TARGET sim_bridge AND TARGET estimator)
   add_library(csb_scenario scenario/scenario.cc scenario/run_metrics.cc scenario/scenario_runner.cc
-              scenario/speed_steps.cc)
+              scenario/speed_steps.cc scenario/scenario_spec_file.cc scenario/mission_player.cc)
   target_include_directories(csb_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
-  target_link_libraries(csb_scenario PUBLIC csb_lcm_util csb_process csb_common csb_lcmtypes PRIVATE yaml-cpp)
+  target_link_libraries(csb_scenario PUBLIC csb_lcm_util csb_process csb_common csb_lcmtypes csb_path_planning
+                        PRIVATE yaml-cpp)
 
   add_executable(scenario scenario/main.cc)
   target_compile_definitions(scenario PRIVATE
@@ -20,6 +21,12 @@ if(TARGET controller AND TARGET sim_bridge AND TARGET estimator)
   target_link_libraries(scenario PRIVATE csb_scenario CLI11::CLI11)
   add_dependencies(scenario controller sim_bridge estimator)
   install(TARGETS scenario RUNTIME DESTINATION bin)
+  install(DIRECTORY scenario/specs/ DESTINATION share/csb/specs FILES_MATCHING PATTERN "*.yaml")
+
+  # mission: a spec's operator part against the running stack (simulated or real).
+  add_executable(mission mission/main.cc)
+  target_link_libraries(mission PRIVATE csb_scenario CLI11::CLI11)
+  install(TARGETS mission RUNTIME DESTINATION bin)
 endif()
 
 # identify: the simplified snakeboard model's parameters fitted to a logged run (Ceres).

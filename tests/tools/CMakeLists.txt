@@ -6,6 +6,15 @@ add_executable(tools_parameters_yaml_tests parameters_yaml_test.cc)
 target_link_libraries(tools_parameters_yaml_tests PRIVATE csb_snakeboard_yaml GTest::gtest_main)
 gtest_discover_tests(tools_parameters_yaml_tests TEST_PREFIX "tools." DISCOVERY_TIMEOUT 30)
 
+# Scenario spec files (tools/scenario/specs/) and their parser.
+if(TARGET csb_scenario)
+  add_executable(tools_scenario_spec_file_tests scenario_spec_file_test.cc)
+  target_compile_definitions(tools_scenario_spec_file_tests PRIVATE
+                             CSB_SPEC_DIR="${PROJECT_SOURCE_DIR}/tools/scenario/specs")
+  target_link_libraries(tools_scenario_spec_file_tests PRIVATE csb_scenario GTest::gtest_main)
+  gtest_discover_tests(tools_scenario_spec_file_tests TEST_PREFIX "tools." DISCOVERY_TIMEOUT 30)
+endif()
+
 find_program(CSB_TOOLS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT CSB_TOOLS_PYTHON)
   message(STATUS "No /usr/bin/python3: the tools' tests are not added")

@@ -5,7 +5,9 @@
 #include <signal.h>
 
 #include <cstdio>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
@@ -51,17 +53,17 @@ int main(int argc, char** argv) {
 
   csb::scenario::MissionPlayer player(spec, -1);
   int64_t last_board_us = csb::MonotonicMicros();
-  auto publish = [&lcm](const operator_command_t& c) { lcm.publish(csb::channel::kOperatorCommand, &c); };
-  csb::CheckedSubscription<board_state_t> board_sub(&lcm, csb::channel::kBoardState, [&](const board_state_t& b) {
+  auto publish = [&lcm](const csb::operator_command_t& c) { lcm.publish(csb::channel::kOperatorCommand, &c); };
+  csb::CheckedSubscription<csb::board_state_t> board_sub(&lcm, csb::channel::kBoardState, [&](const csb::board_state_t& b) {
     last_board_us = csb::MonotonicMicros();
-    operator_command_t command;
+    csb::operator_command_t command;
     if (player.OnBoard(b, &command)) publish(command);
   });
-  std::vector<std::unique_ptr<csb::CheckedSubscription<process_status_t>>> status_subs;
+  std::vector<std::unique_ptr<csb::CheckedSubscription<csb::process_status_t>>> status_subs;
   for (const char* process : {"controller", "estimator", "sim_bridge", "hw_bridge"})
-    status_subs.push_back(std::make_unique<csb::CheckedSubscription<process_status_t>>(
+    status_subs.push_back(std::make_unique<csb::CheckedSubscription<csb::process_status_t>>(
         &lcm, std::string(csb::channel::kStatusPrefix) + process,
-        [&player](const process_status_t& s) { player.OnStatus(s); }));
+        [&player](const csb::process_status_t& s) { player.OnStatus(s); }));
 
   std::fprintf(stderr, "mission: %s, %.1f s\n", spec.name.c_str(), spec.duration_s);
   int rc = 0;
@@ -78,7 +80,7 @@ int main(int argc, char** argv) {
   }
   // Stand: sent a few times, stamped with the last board time, since a single datagram may be lost.
   for (int i = 0; i < 5; ++i) {
-    operator_command_t stand = player.CommandAt(player.time());
+    csb::operator_command_t stand = player.CommandAt(player.time());
     stand.utime = player.board().utime;
     publish(stand);
     csb::HandleAvailable(&lcm, 20);

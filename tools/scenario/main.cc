@@ -9,6 +9,7 @@
 
 #include "scenario.h"
 #include "scenario_runner.h"
+#include "scenario_spec_file.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"scenario: sim_bridge + estimator + controller over LCM, one named scenario, one report"};
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
   bool no_lean = false, no_noise = false, no_plots = false, no_log = false;
   uint64_t seed = 1;
   app.add_option("name", name, "scenario")->check(CLI::IsMember(csb::scenario::ScenarioNames()));
+  std::string spec_file;
+  app.add_option("--spec", spec_file, "scenario spec file (YAML, tools/scenario/specs/); flags override it");
   app.add_option("--out", o.out_dir, "report directory");
   app.add_option("--duration", duration, "simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
   app.add_option("--speed", speed, "desired speed, m/s, signed along the board's heading")
@@ -64,7 +67,13 @@ int main(int argc, char** argv) {
   std::istringstream fault_words(faults);
   for (std::string word; fault_words >> word;) o.fault_proxy_args.push_back(word);
 
-  csb::scenario::ScenarioSpec spec = csb::scenario::NamedScenario(name);
+  csb::scenario::ScenarioSpec spec;
+  try {
+    spec = spec_file.empty() ? csb::scenario::NamedScenario(name) : csb::scenario::LoadScenarioSpecFile(spec_file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scenario: %s\n", e.what());
+    return 2;
+  }
   if (duration > 0) spec.duration_s = duration;
   if (!std::isnan(speed)) spec.desired_speed = speed;
   if (!std::isnan(initial_speed)) spec.initial_speed = initial_speed;
@@ -87,15 +96,21 @@ int main(int argc, char** argv) {
   if (mu > 0) spec.friction_coefficient = mu;
   if (board_mass > 0) spec.board_mass = board_mass;
   if (no_lean) spec.lean = false;
-  spec.seed = seed;
-  o.noise = !no_noise;
+  if (app.count("--seed")) spec.seed = seed;
+  o.noise = !no_noise && spec.noise;
+  try {
+    csb::scenario::PreparePath(&spec);  // a path no board can ride is refused here, before any process starts
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "scenario: %s: %s\n", spec_file.empty() ? name.c_str() : spec_file.c_str(), e.what());
+    return 2;
+  }
   o.record_log = !no_log;
   if (no_plots) o.plot_script.clear();
 
   csb::scenario::RunMetrics metrics;
   const int rc = csb::scenario::RunScenario(spec, o, &metrics);
   if (rc == 0) {
-    std::printf("%s: %.1f s simulated, %s, realtime factor %.2f\nreport: %s\n", name.c_str(), metrics.sim_time_s,
+    std::printf("%s: %.1f s simulated, %s, realtime factor %.2f\nreport: %s\n", spec.name.c_str(), metrics.sim_time_s,
                 metrics.fell ? "FELL" : "stayed up", metrics.realtime_factor, o.out_dir.c_str());
   }
   return rc;

@@ -35,8 +35,10 @@ double Wrap(double a) { return std::remainder(a, 2 * M_PI); }
 
 }  // namespace
 
-MetricsAccumulator::MetricsAccumulator(const ScenarioSpec& spec) : spec_(spec) {
+MetricsAccumulator::MetricsAccumulator(const ScenarioSpec& spec)
+    : spec_(spec), path_(static_cast<int>(spec.path.size())) {
   m_.obstacle_clearance.assign(spec.obstacles.size(), 1e9);
+  if (spec.path.size() >= 2) path_.Assign(spec.path, spec.path_closed);
 }
 
 bool MetricsAccumulator::OpenCsv(const std::string& path) {
@@ -83,7 +85,7 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
   m_.board_displacement_max = std::max(m_.board_displacement_max, std::hypot(x - x0_, y - y0_));
   m_.lateral_drift_max = std::max(m_.lateral_drift_max, std::fabs(x - x0_));
 
-  const bool riding = spec_.name != "stand" && spec_.name != "push";
+  const bool riding = spec_.ride;
   if (riding) {
     const double desired = DesiredSpeed(spec_, time);
     if (!m_.fell) speed_steps_.Add(time, speed, desired);
@@ -94,13 +96,16 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
   }
   double rate = 0;
   const double heading_d = DesiredHeading(spec_, time, &rate);
-  if ((spec_.name == "circle" && time > spec_.turn_start_s) || spec_.name == "sinusoid") {
+  if ((spec_.heading_law == HeadingLaw::kRamp && time > spec_.turn_start_s) ||
+      spec_.heading_law == HeadingLaw::kSine) {
     const double e = Wrap(theta - heading_d);
     heading_sq_ += e * e, ++n_heading_;
   }
   double slope = 0, second = 0;
-  const double x_d = spec_.name == "obstacles" ? DesiredLateral(spec_, y, &slope, &second) : x0_;
-  if (spec_.name == "obstacles" || spec_.name == "velocity") path_sq_ += (x - x_d) * (x - x_d), ++n_path_;
+  const bool lobes = spec_.path_kind == PathKind::kPaperLobes;
+  const double x_d = lobes ? DesiredLateral(spec_, y, &slope, &second) : x0_;
+  if (lobes || spec_.name == "velocity") path_sq_ += (x - x_d) * (x - x_d), ++n_path_;
+  if (!m_.fell) SamplePath(time, x, y);
   for (size_t i = 0; i < spec_.obstacles.size(); ++i)
     m_.obstacle_clearance[i] = std::min(m_.obstacle_clearance[i], Clearance(x, y, theta, spec_.obstacles[i]));
   if (!spec_.obstacles.empty()) {
@@ -193,6 +198,23 @@ void MetricsAccumulator::Finish(double wall_time_s) {
   if (csv_) std::fclose(csv_), csv_ = nullptr;
 }
 
+// Cross-track error of the board's centre from the path ridden (projected near the progress made, so a
+// figure-eight's crossing is not jumped across), and the first time within kGoalRadius of the path's end.
+void MetricsAccumulator::SamplePath(double time, double x, double y) {
+  if (path_.empty()) return;
+  const path_planning::PathPoint p = path_.Project(x, y, path_progress_, 0.5, 1.0);
+  path_progress_ = std::max(0.0, p.s);
+  const double e = std::fabs(p.cross_track);
+  cross_track_sq_ += e * e, ++n_cross_track_;
+  m_.path_cross_track_max = std::max(m_.path_cross_track_max, e);
+  const path_planning::Point2 goal = path_.point(path_.size() - 1);
+  const double d = std::hypot(x - goal.x, y - goal.y);
+  m_.goal_distance_min = std::min(m_.goal_distance_min, d);
+  // Only near the end along the path: a figure-eight ends where it starts, a closed path after most of a lap.
+  const bool near_end = path_.closed() ? path_progress_ > 0.5 * path_.length() : path_progress_ > path_.length() - 1.0;
+  if (m_.goal_time_s < 0 && near_end && d <= kGoalRadius) m_.goal_time_s = time;
+}
+
 std::string MetricsAccumulator::ToJson() const {
   std::ostringstream o;
   o.precision(6);
@@ -241,6 +263,27 @@ std::string MetricsAccumulator::ToJson() const {
   o << "  \"estimator_pelvis_orientation_rms_error\": " << m_.estimator_pelvis_orientation_rms_error << ",\n";
   o << "  \"missed_deadlines\": " << m_.missed_deadlines << ",\n";
   o << "  \"slope\": " << spec_.slope << ",\n";
+  // Path metrics: null without a path, or when the run never came near its end.
+  auto number_or_null = [&o](bool valid, double v) {
+    if (valid) o << v; else o << "null";
+  };
+  const bool has_path = !path_.empty();
+  o << "  \"path_points\": " << spec_.path.size() << ",\n  \"path_cross_track_rms\": ";
+  number_or_null(has_path && n_cross_track_ > 0, n_cross_track_ ? std::sqrt(cross_track_sq_ / n_cross_track_) : 0);
+  o << ",\n  \"path_cross_track_max\": ";
+  number_or_null(has_path && n_cross_track_ > 0, m_.path_cross_track_max);
+  o << ",\n  \"goal\": ";
+  if (has_path) {
+    o << "[" << path_.point(path_.size() - 1).x << ", " << path_.point(path_.size() - 1).y << "]";
+  } else {
+    o << "null";
+  }
+  o << ",\n  \"goal_reached\": " << (has_path ? (m_.goal_time_s >= 0 ? "true" : "false") : "null");
+  o << ",\n  \"goal_time_s\": ";
+  number_or_null(m_.goal_time_s >= 0, m_.goal_time_s);
+  o << ",\n  \"goal_distance_min\": ";
+  number_or_null(has_path && n_cross_track_ > 0, m_.goal_distance_min);
+  o << ",\n";
   o << "  \"speed_steps\": " << speed_steps_.ToJson() << ",\n";
   o << "  \"process_counters\": {";
   const char* process_sep = "";

@@ -16,6 +16,8 @@
 #include <csb/process_status_t.hpp>
 #include <csb/robot_state_t.hpp>
 
+#include <csb/path_planning/path.h>
+
 #include "scenario.h"
 #include "speed_steps.h"
 
@@ -36,6 +38,10 @@ struct RunMetrics {
   double path_error_rms = 0;               // |x - x_d(y)|, m
   std::vector<double> obstacle_clearance;  // min distance board footprint - obstacle surface, m
   bool obstacles_passed = false;
+  // The path ridden (spec path): |cross-track| of the board's centre, the first time within 0.3 m of its end.
+  double path_cross_track_max = 0;
+  double goal_time_s = -1;          // < 0: never reached
+  double goal_distance_min = 1e9;   // m
   std::array<double, 4> friction_ratio_max_true{};    // |f_t| / f_n from the simulated contact forces
   std::array<double, 4> friction_ratio_max_solved{};  // the balance QP's forces
   double friction_exceed_time_s = -1;     // first time a true ratio reached the scenario's mu (0.98 mu): sliding
@@ -73,6 +79,8 @@ class MetricsAccumulator {
 
  private:
   void Sample(const ground_truth_t& t);
+  void SamplePath(double time, double x, double y);
+  static constexpr double kGoalRadius = 0.3;  // m: the goal is reached this close to the path's end
 
   ScenarioSpec spec_;
   RunMetrics m_;
@@ -92,6 +100,9 @@ class MetricsAccumulator {
   double est_heading_sq_ = 0, est_speed_sq_ = 0;
   int n_est_ = 0;
   FILE* csv_ = nullptr;
+  path_planning::Path path_;
+  double path_progress_ = -1, cross_track_sq_ = 0;
+  int n_cross_track_ = 0;
   SpeedStepTracker speed_steps_{0.05};  // m/s band around each desired speed
   bool started_height_ = false;
   double height_above_board0_ = 0;

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <csb/path_planning/corner_rounding.h>
+#include <csb/path_planning/planner.h>
+
 namespace csb::scenario {
 
 const std::vector<std::string>& ScenarioNames() {
@@ -18,8 +21,10 @@ ScenarioSpec NamedScenario(const std::string& name) {
   s.scene = "scene_flat.xml";
   if (name == "stand") {
     s.duration_s = 20.0;
+    s.ride = false;
   } else if (name == "push") {
     s.duration_s = 20.0;
+    s.ride = false;
     s.push_start_s = 10.0;
     s.push_duration_s = 0.1;
     s.push_force_y = 100.0;  // N for 0.1 s: a 10 N s lateral impulse (along the board axis)
@@ -37,16 +42,19 @@ ScenarioSpec NamedScenario(const std::string& name) {
   } else if (name == "circle") {
     s.duration_s = 40.0;
     s.desired_speed = 0.5;
+    s.heading_law = HeadingLaw::kRamp;
   } else if (name == "sinusoid") {
     s.duration_s = 20.0;
     s.initial_speed = 0.8;
     s.desired_speed = 0.8;
+    s.heading_law = HeadingLaw::kSine;
+    s.drive = false;  // paper V-C: ridden from its initial speed with the turning controller alone
   } else if (name == "obstacles") {
-    s.scene = "scene_obstacles.xml";
     s.duration_s = 40.0;
     s.initial_speed = 0.2;
     s.desired_speed = 0.3;
-    s.obstacles = {{-0.1, 2.5, 0.2}, {0.1, 5.5, 0.2}};  // as placed in models/scene_obstacles.xml
+    s.obstacles = {{-0.1, 2.5, 0.2}, {0.1, 5.5, 0.2}};  // sim_bridge adds them to the scene
+    s.path_kind = PathKind::kPaperLobes;
   } else {
     throw std::invalid_argument("unknown scenario '" + name + "'");
   }
@@ -88,20 +96,51 @@ std::vector<std::pair<double, double>> ParseSpeedProfile(const std::string& text
 
 double DesiredHeading(const ScenarioSpec& s, double t, double* rate) {
   *rate = 0.0;
-  if (s.name == "circle" && t > s.turn_start_s) {
+  if (s.heading_law == HeadingLaw::kRamp && t > s.turn_start_s) {
     *rate = s.turn_rate;
-    return s.turn_rate * (t - s.turn_start_s) + M_PI / 2;
+    return s.turn_rate * (t - s.turn_start_s) + s.heading_offset;
   }
-  if (s.name == "sinusoid") {
+  if (s.heading_law == HeadingLaw::kSine) {
     *rate = s.sine_amplitude * s.sine_frequency * std::cos(s.sine_frequency * t);
-    return s.sine_amplitude * std::sin(s.sine_frequency * t) + M_PI / 2;
+    return s.sine_amplitude * std::sin(s.sine_frequency * t) + s.heading_offset;
   }
-  return M_PI / 2;
+  return s.heading_offset;
+}
+
+void PreparePath(ScenarioSpec* s) {
+  if (s->path_kind != PathKind::kWaypoints && s->path_kind != PathKind::kPlanned) return;
+  path_planning::RideLimits limits;
+  limits.lean = s->lean;
+  limits.friction_coefficient = s->friction_coefficient;
+  double speed = std::fabs(s->desired_speed);
+  for (const auto& entry : s->speed_profile) speed = std::max(speed, std::fabs(entry.second));
+  const path_planning::CurvatureLimit limit = path_planning::MaxCurvature(limits, speed);
+  if (s->path_kind == PathKind::kWaypoints) {
+    // Corners as wide as the legs allow (up to 10 times the smallest radius): gentler than the limit wherever
+    // there is room.
+    const double min_radius = 1.0 / limit.curvature;
+    const path_planning::RoundedPath r =
+        path_planning::RoundCorners(s->waypoints, min_radius, 10 * min_radius, 0.05, s->path_closed);
+    if (!r.ok) throw std::invalid_argument("path: " + r.error + " (" + limit.binding + ")");
+    s->path = r.points;
+    return;
+  }
+  path_planning::PlanRequest q;
+  q.start = {0, 0};
+  q.start_heading = M_PI / 2;
+  q.goal = s->goal;
+  q.speed = speed;
+  q.limits = limits;
+  for (const Obstacle& o : s->obstacles) q.obstacles.push_back({o.x, o.y, o.radius});
+  const path_planning::PlanResult r = path_planning::PlanPath(q);
+  if (!r.ok) throw std::invalid_argument("goal: no feasible path: " + r.error);
+  s->path = r.points;
 }
 
 double DesiredLateral(const ScenarioSpec& s, double y, double* slope, double* second_derivative) {
   *slope = *second_derivative = 0.0;
   // Around each obstacle, one lobe of A sin(y - y_0) with its peak beside the obstacle, away from its side.
+  if (s.path_kind != PathKind::kPaperLobes) return 0.0;
   for (const Obstacle& o : s.obstacles) {
     const double y0 = o.y - M_PI / 2;
     if (y < y0 || y > y0 + M_PI) continue;
@@ -117,28 +156,41 @@ operator_command_t OperatorCommandAt(const ScenarioSpec& s, double t, const boar
   operator_command_t c{};
   c.utime = static_cast<int64_t>(std::llround(t * 1e6));
   c.num_path_points = 0;
-  if (s.name == "stand" || s.name == "push") {
+  if (!s.ride) {
     c.mode = operator_command_t::MODE_STAND;
     return c;
   }
   c.mode = operator_command_t::MODE_RIDE;
-  // The sinusoid (paper V-C) is ridden from its initial speed with the turning controller alone: no drive gait.
-  c.speed_loop = s.name != "sinusoid";
+  c.speed_loop = s.drive;
+  c.lean = s.lean;
+  if (!s.path.empty()) {
+    // The controller follows the path itself: its heading, lateral error and the stop at its end.
+    c.desired_speed = DesiredSpeed(s, t);
+    c.num_path_points = static_cast<int32_t>(s.path.size());
+    c.path_x.resize(s.path.size());
+    c.path_y.resize(s.path.size());
+    for (size_t i = 0; i < s.path.size(); ++i) c.path_x[i] = s.path[i].x, c.path_y[i] = s.path[i].y;
+    c.path_closed = s.path_closed;
+    c.desired_heading = s.heading_offset;
+    return c;
+  }
   c.desired_speed = DesiredSpeed(s, t);
   double heading_rate = 0.0;
   c.desired_heading = DesiredHeading(s, t, &heading_rate);
   c.desired_heading_rate = heading_rate;
-  c.heading_loop = s.name == "circle" || s.name == "sinusoid";
-  c.lateral_loop = s.name == "velocity" || s.name == "stop" || s.name == "incline" || s.name == "obstacles";
+  // Under a constant law along world +y the lateral loop holds x = x_d(y) (0, or the paper's lobes); in any other
+  // direction, or under a turning law, the heading loop alone steers.
+  const bool along_y = std::fabs(s.heading_offset - M_PI / 2) < 1e-3;  // a file's 1.5708 is pi/2
+  c.lateral_loop = s.heading_law == HeadingLaw::kConstant && along_y;
+  c.heading_loop = !c.lateral_loop;
   double slope = 0.0, curvature = 0.0;
   c.desired_lateral = DesiredLateral(s, board.y, &slope, &curvature);
   c.desired_lateral_rate = slope * board.yd;
   if (c.lateral_loop) {
     // Along the path x_d(y) the heading is its tangent: pi/2 - atan(dx_d/dy), turning as the board moves along y.
-    c.desired_heading = M_PI / 2 - std::atan(slope);
+    c.desired_heading = s.heading_offset - std::atan(slope);
     c.desired_heading_rate = -curvature * board.yd / (1.0 + slope * slope);
   }
-  c.lean = s.lean;
   return c;
 }
 

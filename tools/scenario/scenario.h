@@ -8,12 +8,21 @@
 
 #include <csb/board_state_t.hpp>
 #include <csb/operator_command_t.hpp>
+#include <csb/path_planning/path.h>
 
 namespace csb::scenario {
 
 struct Obstacle {
   double x, y, radius;
 };
+
+// What steers the board when no path is given: theta_d = offset (constant), offset + rate (t - start) after start
+// (ramp, the paper's circle), offset + A sin(w t) (sine, the paper's sinusoid).
+enum class HeadingLaw { kConstant, kRamp, kSine };
+// The path the board follows: none (the heading law, with the lateral loop holding x = 0 under a constant law), the
+// spec's waypoints with their corners rounded, the paper's two lobes x_d(y) (eq. 25) around the obstacles, or a
+// path planned to the goal around the obstacles.
+enum class PathKind { kNone, kWaypoints, kPaperLobes, kPlanned };
 
 struct ScenarioSpec {
   std::string name;             // stand, push, velocity, stop, incline, circle, sinusoid, obstacles
@@ -36,7 +45,22 @@ struct ScenarioSpec {
   std::vector<Obstacle> obstacles;
   double push_start_s = -1, push_duration_s = 0.1, push_force_y = 0;  // stand: lateral impulse on the pelvis
   uint64_t seed = 1;
+  bool ride = true;                 // false: stand on the board throughout
+  bool drive = true;                // the speed loop's drive gait; false: coast (the sinusoid)
+  HeadingLaw heading_law = HeadingLaw::kConstant;
+  double heading_offset = 1.5707963267948966;  // rad, theta_d's constant part (pi/2: along world +y)
+  PathKind path_kind = PathKind::kNone;
+  std::vector<path_planning::Point2> waypoints;  // world m
+  bool path_closed = false;
+  path_planning::Point2 goal;                    // world m, for a planned path
+  std::vector<path_planning::Point2> path;       // the path ridden (waypoints rounded or planned): PreparePath
+  double push_force_x = 0, push_force_z = 0;     // N, world, with push_force_y
+  bool noise = true;                             // the simulated sensors' noise
 };
+
+// Fills spec->path from its waypoints (corners rounded to arcs the board can ride at the spec's speed) or plans it
+// to the goal around the obstacles; throws std::invalid_argument saying why no path can be ridden.
+void PreparePath(ScenarioSpec* spec);
 
 // The named scenario with the paper's parameters; throws std::invalid_argument for an unknown name.
 ScenarioSpec NamedScenario(const std::string& name);

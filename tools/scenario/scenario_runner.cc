@@ -1,5 +1,7 @@
 #include "scenario_runner.h"
 
+#include "mission_player.h"
+
 #include <sched.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -45,7 +47,7 @@ class Operator {
     lcm->subscribe(channel::kRobotState, &Operator::OnRobot, this);
   }
   void PublishFor(double t) {
-    const operator_command_t cmd = OperatorCommandAt(spec_, t, board_);
+    const operator_command_t cmd = player_.CommandAt(t);
     lcm_->publish(channel::kOperatorCommand, &cmd);
   }
   double sim_time() const { return sim_time_; }
@@ -62,11 +64,8 @@ class Operator {
   void OnBoard(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* b) {
     board_ = *b;
     metrics_->OnBoardEstimate(*b);
-    const int64_t slot = b->utime / 20000;  // 50 Hz operator in simulated time
-    if (slot != last_slot_) {
-      last_slot_ = slot;
-      PublishFor(b->utime * 1e-6);
-    }
+    operator_command_t cmd;  // the spec's command at 50 Hz of simulated time, as tools/mission plays it
+    if (player_.OnBoard(*b, &cmd)) lcm_->publish(channel::kOperatorCommand, &cmd);
   }
   void OnRobot(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* r) { metrics_->OnRobotEstimate(*r); }
   void OnDebug(const lcm::ReceiveBuffer*, const std::string&, const controller_debug_t* d) { metrics_->OnDebug(*d); }
@@ -81,7 +80,7 @@ class Operator {
   ground_truth_t truth_{};
   bool have_truth_ = false;
   double sim_time_ = 0;
-  int64_t last_slot_ = -1;
+  MissionPlayer player_{spec_, 0};
 };
 
 std::string Fmt(double v) {
@@ -122,6 +121,11 @@ int RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetrics* ou
   ::mkdir(o.out_dir.c_str(), 0755);
   if (o.realtime) EnterRealtimeScheduling(o.realtime_priority);
   MetricsAccumulator metrics(spec);
+  if (!spec.path.empty()) {
+    std::ofstream path_csv(o.out_dir + "/path.csv");  // the path ridden, for the plots
+    path_csv << "x,y\n";
+    for (const auto& p : spec.path) path_csv << Fmt(p.x) << "," << Fmt(p.y) << "\n";
+  }
   if (!metrics.OpenCsv(o.out_dir + "/timeseries.csv")) {
     std::fprintf(stderr, "scenario: cannot write to '%s'\n", o.out_dir.c_str());
     return 2;
@@ -156,7 +160,7 @@ int RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetrics* ou
   if (o.from_truth) est.push_back("--from-truth");
   if (faults) est.insert(est.end(), {"--input-channel-prefix", "FAULT_"});
   helpers.push_back(std::make_unique<ChildProcess>(est, o.out_dir + "/estimator.log"));
-  const char* mode = spec.name == "stand" || spec.name == "push" ? "stand" : "ride";
+  const char* mode = spec.ride ? "ride" : "stand";
   std::vector<std::string> ctl = {o.build_dir + "/controller/controller", "--lcm-url", o.lcm_url, "--config",
                                   controller_config, "--mode", mode};
   if (faults) ctl.insert(ctl.end(), {"--state-channel-prefix", "FAULT_"});
@@ -175,8 +179,16 @@ int RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetrics* ou
   if (spec.slope != 0.0) sim.insert(sim.end(), {"--slope", Fmt(spec.slope)});
   if (spec.initial_speed != 0.0) sim.insert(sim.end(), {"--initial-speed", Fmt(spec.initial_speed)});
   if (spec.push_start_s >= 0)
-    sim.insert(sim.end(), {"--push", Fmt(spec.push_start_s) + "," + Fmt(spec.push_duration_s) + ",0," +
-                                         Fmt(spec.push_force_y) + ",0"});
+    sim.insert(sim.end(), {"--push", Fmt(spec.push_start_s) + "," + Fmt(spec.push_duration_s) + "," +
+                                         Fmt(spec.push_force_x) + "," + Fmt(spec.push_force_y) + "," +
+                                         Fmt(spec.push_force_z)});
+  // The spec's obstacles become spheres of the simulated scene, written to the report (scene.xml): one list for
+  // the simulation, the metrics and the plots.
+  if (!spec.obstacles.empty()) {
+    std::string list;
+    for (const Obstacle& ob : spec.obstacles) list += Fmt(ob.x) + "," + Fmt(ob.y) + "," + Fmt(ob.radius) + ";";
+    sim.insert(sim.end(), {"--obstacles", list, "--write-scene", o.out_dir + "/scene.xml"});
+  }
   const int64_t start_us = MonotonicMicros();
   ChildProcess sim_process(sim, o.out_dir + "/sim_bridge.log");
   int64_t last_progress = start_us;

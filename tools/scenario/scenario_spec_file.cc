@@ -95,6 +95,39 @@ class Reader {
   std::string source_;
 };
 
+void ReadScene(const Reader& r, const YAML::Node& root, ScenarioSpec* s) {
+  const bool incline = root["scene"] && r.Text(root["scene"], "scene", {"flat", "incline"}) == "incline";
+  if (root["scene"]) {
+    s->scene = "scene_flat.xml";
+    s->slope = incline ? NamedScenario("incline").slope : 0.0;
+  }
+  if (root["slope"]) {
+    if (!incline) r.Fail(root["slope"], "slope", "a slope needs scene: incline");
+    s->slope = r.Number(root["slope"], "slope", -0.2, 0.2);
+  }
+}
+
+void ReadSpeed(const Reader& r, const YAML::Node& root, ScenarioSpec* s) {
+  const YAML::Node n = root["speed"];
+  if (!n) return;
+  if (n.IsScalar()) {
+    s->desired_speed = r.Number(n, "speed", -1.5, 1.5);
+    s->speed_profile.clear();
+    return;
+  }
+  const auto rows = r.Rows(n, "speed", 2, "a speed (m/s) or a profile [[time s, speed m/s], ...]");
+  if (rows.empty()) r.Fail(n, "speed", "an empty profile");
+  s->speed_profile.clear();
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::string key = "speed[" + std::to_string(i) + "]";
+    if (rows[i][0] < 0 || (i > 0 && rows[i][0] <= rows[i - 1][0]))
+      r.Fail(n[i], key, "the profile's times must be >= 0 and increasing");
+    if (std::fabs(rows[i][1]) > 1.5) r.Fail(n[i], key, "a speed beyond 1.5 m/s");
+    s->speed_profile.emplace_back(rows[i][0], rows[i][1]);
+  }
+  s->desired_speed = rows[0][1];
+}
+
 void ReadHeading(const Reader& r, const YAML::Node& h, ScenarioSpec* s) {
   r.OnlyKeys(h, "heading", {"law", "amplitude", "frequency", "offset", "start", "rate"});
   if (h["law"]) {
