@@ -38,7 +38,7 @@ std::optional<double> Rms(double sum_sq, int n) {
   return std::sqrt(sum_sq / n);
 }
 
-bool IsRiding(const ScenarioSpec& s) { return s.name != "stand" && s.name != "push"; }
+bool IsRiding(const ScenarioSpec& s) { return s.ride; }
 
 }  // namespace
 
@@ -48,9 +48,13 @@ double SignedBoardSpeed(const ground_truth_t& t) {
 }
 
 MetricsAccumulator::MetricsAccumulator(const ScenarioSpec& spec)
-    : spec_(spec), upright_(spec.friction_coefficient), after_fall_(spec.friction_coefficient) {
+    : spec_(spec),
+      upright_(spec.friction_coefficient),
+      after_fall_(spec.friction_coefficient),
+      path_(static_cast<int>(spec.path.size())) {
   m_.obstacle_clearance.assign(spec.obstacles.size(), std::nullopt);
   speeds_.reserve(static_cast<size_t>(spec.duration_s * 1e6 / kSamplePeriodUs) + 16);
+  if (spec.path.size() >= 2) path_.Assign(spec.path, spec.path_closed);
 }
 
 bool MetricsAccumulator::OpenCsv(const std::string& path) {
@@ -113,7 +117,8 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
   const double speed = SignedBoardSpeed(t);
   double rate = 0, slope = 0, second = 0;
   const double heading_d = DesiredHeading(spec_, time, &rate);
-  const double x_d = spec_.name == "obstacles" ? DesiredLateral(spec_, y, &slope, &second) : x0_;
+  const double x_d =
+      spec_.path_kind == PathKind::kPaperLobes ? DesiredLateral(spec_, y, &slope, &second) : x0_;
   WriteCsvRow(t, speed, heading_d, x_d);
   if (m_.fell) return;  // what follows judges the run: it stops at the fall
 
@@ -129,11 +134,14 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
     const double e = speed - desired;
     if (m_.rise_time_s) speed_sq_after_rise_ += e * e, ++n_after_rise_;
   }
-  if ((spec_.name == "circle" && time > spec_.turn_start_s) || spec_.name == "sinusoid") {
+  if ((spec_.heading_law == HeadingLaw::kRamp && time > spec_.turn_start_s) ||
+      spec_.heading_law == HeadingLaw::kSine) {
     const double e = Wrap(theta - heading_d);
     heading_sq_ += e * e, ++n_heading_;
   }
-  if (spec_.name == "obstacles" || spec_.name == "velocity") path_sq_ += (x - x_d) * (x - x_d), ++n_path_;
+  if (spec_.path_kind == PathKind::kPaperLobes || spec_.name == "velocity")
+    path_sq_ += (x - x_d) * (x - x_d), ++n_path_;
+  SamplePath(time, x, y);
   for (size_t i = 0; i < spec_.obstacles.size(); ++i) {
     const double c = Clearance(x, y, theta, spec_.obstacles[i]);
     if (!m_.obstacle_clearance[i] || c < *m_.obstacle_clearance[i]) m_.obstacle_clearance[i] = c;
@@ -233,6 +241,23 @@ void MetricsAccumulator::Finish(double wall_time_s) {
   if (csv_) std::fclose(csv_), csv_ = nullptr;
 }
 
+// Cross-track error of the board's centre from the path ridden (projected near the progress made, so a
+// figure-eight's crossing is not jumped across), and the first time within kGoalRadius of the path's end.
+void MetricsAccumulator::SamplePath(double time, double x, double y) {
+  if (path_.empty()) return;
+  const path_planning::PathPoint p = path_.Project(x, y, path_progress_, 0.5, 1.0);
+  path_progress_ = std::max(0.0, p.s);
+  const double e = std::fabs(p.cross_track);
+  cross_track_sq_ += e * e, ++n_cross_track_;
+  m_.path_cross_track_max = std::max(m_.path_cross_track_max, e);
+  const path_planning::Point2 goal = path_.point(path_.size() - 1);
+  const double d = std::hypot(x - goal.x, y - goal.y);
+  m_.goal_distance_min = std::min(m_.goal_distance_min, d);
+  // Only near the end along the path: a figure-eight ends where it starts, a closed path after most of a lap.
+  const bool near_end = path_.closed() ? path_progress_ > 0.5 * path_.length() : path_progress_ > path_.length() - 1.0;
+  if (m_.goal_time_s < 0 && near_end && d <= kGoalRadius) m_.goal_time_s = time;
+}
+
 std::string MetricsAccumulator::ToJson() const {
   std::ostringstream o;
   o.precision(6);
@@ -294,6 +319,27 @@ std::string MetricsAccumulator::ToJson() const {
   field("realtime_overruns", m_.realtime_overruns);
   field("missed_deadlines", m_.missed_deadlines);
   field("simulated_steps", m_.simulated_steps);
+  // Path metrics: null without a path, or when the run never came near its end.
+  auto number_or_null = [&o](bool valid, double v) {
+    if (valid) o << v; else o << "null";
+  };
+  const bool has_path = !path_.empty();
+  o << "  \"path_points\": " << spec_.path.size() << ",\n  \"path_cross_track_rms\": ";
+  number_or_null(has_path && n_cross_track_ > 0, n_cross_track_ ? std::sqrt(cross_track_sq_ / n_cross_track_) : 0);
+  o << ",\n  \"path_cross_track_max\": ";
+  number_or_null(has_path && n_cross_track_ > 0, m_.path_cross_track_max);
+  o << ",\n  \"goal\": ";
+  if (has_path) {
+    o << "[" << path_.point(path_.size() - 1).x << ", " << path_.point(path_.size() - 1).y << "]";
+  } else {
+    o << "null";
+  }
+  o << ",\n  \"goal_reached\": " << (has_path ? (m_.goal_time_s >= 0 ? "true" : "false") : "null");
+  o << ",\n  \"goal_time_s\": ";
+  number_or_null(m_.goal_time_s >= 0, m_.goal_time_s);
+  o << ",\n  \"goal_distance_min\": ";
+  number_or_null(has_path && n_cross_track_ > 0, m_.goal_distance_min);
+  o << ",\n";
   o << "  \"speed_steps\": " << speed_steps_.ToJson() << ",\n";
   o << "  \"process_counters\": {";
   const char* process_sep = "";

@@ -19,6 +19,8 @@
 #include <csb/robot_state_t.hpp>
 
 #include "contact_figures.h"
+#include <csb/path_planning/path.h>
+
 #include "scenario.h"
 #include "speed_steps.h"
 
@@ -46,6 +48,10 @@ struct RunMetrics {
   bool obstacles_passed = false;
   ContactFigures upright;                   // until the fall, or the whole run
   std::optional<ContactFigures> after_fall;  // from the fall to the end of the run
+  // The path ridden (spec path): |cross-track| of the board's centre, the first time within 0.3 m of its end.
+  double path_cross_track_max = 0;
+  double goal_time_s = -1;          // < 0: never reached (written as null)
+  double goal_distance_min = 1e9;   // m
   std::optional<double> estimator_heading_rms_error, estimator_speed_rms_error, estimator_position_drift;
   std::optional<double> estimator_pelvis_velocity_rms_error, estimator_pelvis_velocity_max_error;  // m/s, 3-D
   std::optional<double> estimator_pelvis_orientation_rms_error;  // rad, angle of the relative rotation
@@ -86,6 +92,8 @@ class MetricsAccumulator {
   void SampleEstimates(const ground_truth_t& t, double speed);
   void WriteCsvRow(const ground_truth_t& t, double speed, double heading_d, double x_d);
   void FinishSpeedWindow();
+  void SamplePath(double time, double x, double y);
+  static constexpr double kGoalRadius = 0.3;  // m: the goal is reached this close to the path's end
 
   ScenarioSpec spec_;
   RunMetrics m_;
@@ -107,6 +115,9 @@ class MetricsAccumulator {
   double est_heading_sq_ = 0, est_speed_sq_ = 0;
   int n_est_ = 0;
   FILE* csv_ = nullptr;
+  path_planning::Path path_;
+  double path_progress_ = -1, cross_track_sq_ = 0;
+  int n_cross_track_ = 0;
   SpeedStepTracker speed_steps_{0.05};  // m/s band around each desired speed
   bool started_height_ = false;
   double height_above_board0_ = 0;
