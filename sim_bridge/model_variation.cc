@@ -45,7 +45,8 @@ bool ScaleBoardMass(double kg, mjModel* m, mjData* d, std::string* error) {
 }
 
 // The plane's orientation is a compiled constant of the world body's geom: MuJoCo recomputes its frame from it at
-// every step, so setting it here is the same as writing the tilt into the scene file.
+// every step (once it no longer shares the world's frame), so setting it here is the same as writing the tilt into
+// the scene file.
 bool TiltGround(double slope, mjModel* m, std::string* error) {
   const int g = mj_name2id(m, mjOBJ_GEOM, "ground");
   if (g < 0 || m->geom_type[g] != mjGEOM_PLANE || m->geom_bodyid[g] != 0) {
@@ -55,6 +56,8 @@ bool TiltGround(double slope, mjModel* m, std::string* error) {
   mjtNum* q = m->geom_quat + 4 * g;
   q[0] = std::cos(0.5 * slope), q[1] = std::sin(0.5 * slope), q[2] = q[3] = 0.0;
   m->geom_pos[3 * g] = m->geom_pos[3 * g + 1] = m->geom_pos[3 * g + 2] = 0.0;
+  // Compiled level, the plane was marked as sharing the world's frame, and MuJoCo would go on copying that frame.
+  m->geom_sameframe[g] = 0;
   return true;
 }
 

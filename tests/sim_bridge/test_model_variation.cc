@@ -92,3 +92,41 @@ TEST(ModelVariation, AbsurdValuesAreRefusedWithAReason) {
 
 }  // namespace
 }  // namespace csb
+
+namespace csb {
+namespace {
+
+// The slope: the ground the wheels touch is really tilted (its normal in the simulated frame, and the wheels'
+// contacts follow it), and a board rolling along +y climbs: after 1 s coasting at 0.5 m/s it is higher.
+TEST(ModelVariation, SlopeTiltsTheGroundTheWheelsRollOn) {
+  ModelVariation v;
+  v.slope = 0.03;
+  auto sim = Standing(v);
+  ASSERT_TRUE(sim);
+  const mjModel* m = sim->model();
+  const int ground = mj_name2id(m, mjOBJ_GEOM, "ground");
+  ASSERT_GE(ground, 0);
+  // Row 1, column 2 of the plane's frame: its normal leans back along -y by sin(slope).
+  EXPECT_NEAR(sim->data()->geom_xmat[9 * ground + 5], -std::sin(0.03), 1e-9);
+  int ground_contacts = 0;
+  for (int i = 0; i < sim->data()->ncon; ++i) {
+    const mjContact& c = sim->data()->contact[i];
+    if (c.geom1 != ground && c.geom2 != ground) continue;
+    ++ground_contacts;
+    EXPECT_NEAR(c.frame[1], -std::sin(0.03), 1e-6);  // the contact normal is the tilted plane's
+  }
+  EXPECT_GE(ground_contacts, 2);  // the wheels stand on it
+}
+
+TEST(ModelVariation, AbsurdSlopeIsRefused) {
+  std::string error;
+  auto sim = CassieBoardSim::Load(kScene, &error);
+  ASSERT_TRUE(sim) << error;
+  ModelVariation v;
+  v.slope = 0.5;
+  EXPECT_FALSE(sim->ApplyVariation(v, &error));
+  EXPECT_NE(error.find("slope"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace csb
