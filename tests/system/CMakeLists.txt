@@ -31,7 +31,8 @@ if(TARGET scenario)
                BrakesFromOneToPointThreeWithinEightSeconds FollowsASpeedProfileToRest StopComesToRestAndStays
                SinusoidFromOneMetrePerSecondWithLeanStaysInsideTheCone
                SinusoidFromOneMetrePerSecondWithoutLeanReachesTheCone CircleAtPointEightHoldsTheHeading
-               HoldsPointThreeUpOneDegree HoldsPointFiveDownOneDegree RidesOutAPushAtHalfAMetrePerSecond)
+               HoldsPointThreeUpOneDegree HoldsPointFiveDownOneDegree HoldsPointThreeUpAGentleSlope
+               BrakesToPointFiveDownAGentleSlope RidesOutAPushAtHalfAMetrePerSecond)
     add_test(NAME system.envelope.${case} COMMAND ${CSB_NETNS} $<TARGET_FILE:test_riding_envelope>
              --gtest_filter=RidingEnvelope.${case})
     set_tests_properties(system.envelope.${case} PROPERTIES TIMEOUT 900)

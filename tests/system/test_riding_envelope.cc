@@ -159,6 +159,24 @@ TEST(RidingEnvelope, HoldsPointFiveDownOneDegree) {
   EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
 }
 
+// Inside the envelope: 0.3 m/s up 0.003 rad, 0.5 m/s down 0.006 rad, braking against the slope's pull (a rider that
+// does not brake gains 0.06 m/s^2 there, 1.8 m/s in the run).
+TEST(RidingEnvelope, HoldsPointThreeUpAGentleSlope) {
+  const ScenarioRun r = RunScenario("incline", {"--slope", "0.003", "--speed", "0.3", "--duration", "30"});
+  ExpectUpright(r, 30.0);
+  ASSERT_TRUE(r.metrics);
+  EXPECT_NEAR(r.metrics["mean_speed_last_10s"].as<double>(), 0.3, 0.03);
+  EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
+}
+
+TEST(RidingEnvelope, BrakesToPointFiveDownAGentleSlope) {
+  const ScenarioRun r = RunScenario("incline", {"--slope=-0.006", "--speed", "0.5", "--duration", "30"});
+  ExpectUpright(r, 30.0);
+  ASSERT_TRUE(r.metrics);
+  EXPECT_NEAR(r.metrics["mean_speed_last_10s"].as<double>(), 0.5, 0.03);
+  EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
+}
+
 // A 10 N s push on the pelvis (Cassie's lateral, along the board) while riding at 0.5 m/s is ridden out.
 TEST(RidingEnvelope, RidesOutAPushAtHalfAMetrePerSecond) {
   const ScenarioRun r = RunScenario("velocity", {"--speed", "0.5", "--push", "12,0.1,100", "--duration", "30"});

@@ -38,7 +38,7 @@ ScenarioSpec NamedScenario(const std::string& name) {
   } else if (name == "incline") {
     s.duration_s = 30.0;
     s.desired_speed = 0.3;
-    s.slope = 0.0175;  // 1 degree, uphill along the initial heading
+    s.slope = 0.003;  // uphill along the initial heading, inside what the gait climbs (docs/controller.md)
   } else if (name == "circle") {
     s.duration_s = 40.0;
     s.desired_speed = 0.5;
