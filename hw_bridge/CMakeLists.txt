@@ -10,12 +10,13 @@ add_library(csb_hw_bridge
   src/can_transport.cc
   src/supervisor_config.cc
   src/safety_supervisor.cc
+  src/answer_latency.cc
   src/status_report.cc
   src/bridge_cycle.cc
   src/hw_bridge.cc
   src/packet_json.cc)
 target_include_directories(csb_hw_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(csb_hw_bridge PUBLIC csb_common csb_lcmtypes lcm::lcm PRIVATE yaml-cpp)
+target_link_libraries(csb_hw_bridge PUBLIC csb_common csb_lcm_util csb_lcmtypes lcm::lcm PRIVATE yaml-cpp)
 
 set(CSB_HW_BRIDGE_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config/hw_bridge.yaml CACHE INTERNAL "hw_bridge supervisor config")
 

@@ -1,4 +1,7 @@
 // hw_bridge: Cassie's UDP link and the board's CAN node <-> the stack's LCM messages, through the safety supervisor.
+// Exit codes: 0 stopped by a signal, 2 bad flags or configuration (missing config file included), 3 a transport
+// that cannot be opened (UDP bind, CAN interface or board socket, LCM). The bridge never gives up on a silent robot
+// (it keeps sending the supervisor's output and reports stale input), so it has no "peer gone" exit.
 #include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -20,6 +23,9 @@
 #include "csb/hw_bridge/udp_transport.h"
 
 namespace {
+constexpr int kExitBadConfig = 2;
+constexpr int kExitTransport = 3;
+
 volatile std::sig_atomic_t g_stop = 0;
 void OnSignal(int) { g_stop = 1; }
 
@@ -45,51 +51,65 @@ int main(int argc, char** argv) {
   std::string can_interface, can_socket;
   std::string config_path = CSB_HW_BRIDGE_DEFAULT_CONFIG;
   std::string lcm_url = csb::channel::kDefaultLcmUrl;
+  bool no_board = false;
 
   CLI::App app{"Bridge between Cassie (UDP), the snakeboard's sensor node (SocketCAN) and LCM"};
   app.add_option("--robot-address", udp_config.robot_address, "robot IPv4 address")->capture_default_str();
   app.add_option("--robot-port", udp_config.robot_port, "robot UDP port")->capture_default_str();
   app.add_option("--local-address", udp_config.local_address, "our IPv4 address")->capture_default_str();
   app.add_option("--local-port", udp_config.local_port, "our UDP port")->capture_default_str();
-  auto* can_flag = app.add_option("--can-interface", can_interface, "board CAN interface (e.g. can0); none when empty");
-  app.add_option("--can-socket", can_socket, "board frames from a unix SOCK_SEQPACKET socket instead")
-      ->excludes(can_flag);
-  app.add_option("--config", config_path, "supervisor YAML")->capture_default_str()->check(CLI::ExistingFile);
+  auto* can_flag = app.add_option("--can-interface", can_interface, "board CAN interface (e.g. can0)");
+  auto* socket_flag = app.add_option("--can-socket", can_socket, "board frames from a unix SOCK_SEQPACKET socket")
+                          ->excludes(can_flag);
+  app.add_flag("--no-board", no_board, "run without the board's sensor node (no board_sensors_t)")
+      ->excludes(can_flag)
+      ->excludes(socket_flag);
+  app.add_option("--config", config_path, "supervisor YAML")->capture_default_str();
   app.add_option("--lcm-url", lcm_url, "LCM URL")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadConfig;
+  }
+  if (can_interface.empty() && can_socket.empty() && !no_board) {
+    std::cerr << "hw_bridge: no board: give --can-interface IFACE (the board's CAN bus, e.g. can0), or --no-board "
+                 "to run without the board's sensors\n";
+    return kExitBadConfig;
+  }
 
   std::string error;
   const std::optional<SupervisorConfig> config = LoadSupervisorConfig(config_path, &error);
-  if (!config) {
+  sockaddr_in unused{};
+  if (config && !ParseIpv4(udp_config.robot_address, udp_config.robot_port, &unused))
+    error = "robot address '" + udp_config.robot_address + "' is not an IPv4 address";
+  else if (config && !ParseIpv4(udp_config.local_address, udp_config.local_port, &unused))
+    error = "local address '" + udp_config.local_address + "' is not an IPv4 address";
+  if (!config || !error.empty()) {
     std::cerr << "hw_bridge: " << error << "\n";
-    return 1;
+    return kExitBadConfig;
   }
   UdpTransport udp;
   if (!udp.Open(udp_config, &error)) {
     std::cerr << "hw_bridge: " << error << "\n";
-    return 1;
+    return kExitTransport;
   }
   std::optional<CanTransport> can;
-  if (!can_interface.empty()) {
-    const int fd = OpenBoardCanSocket(can_interface, &error);
+  if (!can_interface.empty() || !can_socket.empty()) {
+    const int fd = can_interface.empty() ? ConnectBoardSocket(can_socket, &error)
+                                         : OpenBoardCanSocket(can_interface, &error);
     if (fd < 0) {
       std::cerr << "hw_bridge: " << error << "\n";
-      return 1;
-    }
-    can.emplace(fd);
-  }
-  if (!can_socket.empty()) {
-    const int fd = ConnectBoardSocket(can_socket, &error);
-    if (fd < 0) {
-      std::cerr << "hw_bridge: " << error << "\n";
-      return 1;
+      return kExitTransport;
     }
     can.emplace(fd);
   }
   lcm::LCM lcm(lcm_url);
   if (!lcm.good()) {
     std::cerr << "hw_bridge: cannot open LCM at '" << lcm_url << "'\n";
-    return 1;
+    return kExitTransport;
   }
 
   std::cout << "hw_bridge: robot " << udp_config.robot_address << ":" << udp_config.robot_port << ", local "

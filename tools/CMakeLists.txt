@@ -31,6 +31,11 @@ target_link_libraries(identify PRIVATE csb_identify CLI11::CLI11)
 install(TARGETS identify RUNTIME DESTINATION bin)
 
 add_subdirectory(fault_proxy)
+add_subdirectory(operator)
+add_subdirectory(teleop)
+if(TARGET sim_bridge AND TARGET controller AND TARGET estimator)
+  add_subdirectory(launcher)
+endif()
 
 # render: a logged run drawn offscreen with MuJoCo into an MP4 (GLFW for the OpenGL context, ffmpeg to encode).
 find_package(glfw3 QUIET)

@@ -1,7 +1,8 @@
-# Safety supervisor of hw_bridge: the last software stage before the motors. Every field is required.
-
-# Clamp of every commanded torque, joint side N m (conservative hardware limits, below the drives' own).
-torque_limit: {hip_roll: 90, hip_yaw: 60, hip_pitch: 90, knee: 200, toe: 40}
+# Safety supervisor of hw_bridge: the last software stage before the motors. Every field is required but one:
+# every commanded torque is clamped to the drives' joint-side limits (csb/cassie_joints.h: 112.5, 112.5, 195.2,
+# 195.2, 45 N m), the limits the controller plans with. An optional
+#   torque_limit: {hip_roll: ..., hip_yaw: ..., hip_pitch: ..., knee: ..., toe: ...}
+# narrows that clamp (a first test on the gantry, say); a value above a drive's limit is refused.
 
 # Fallback damping (command timeout, bad command, velocity trip): tau = -damping * joint velocity, N m s/rad.
 damping: {hip_roll: 8, hip_yaw: 8, hip_pitch: 8, knee: 8, toe: 2}

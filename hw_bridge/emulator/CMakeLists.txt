@@ -5,6 +5,7 @@ add_library(csb_robot_emulator
   src/robot_input_gate.cc
   src/board_frame_sink.cc
   src/robot_state_packet.cc
+  src/radio_schedule.cc
   src/emulator_trace.cc
   src/robot_emulator.cc
   src/emulator_summary.cc)

@@ -8,6 +8,7 @@
 #include <exception>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   EmulatorOptions options;
   bool no_noise = false;
   double trace_max_s = 120.0;
+  std::vector<std::string> radio_texts;
 
   CLI::App app{"robot_emulator: Cassie on the snakeboard in MuJoCo, behind the robot's UDP and CAN interfaces"};
   app.add_option("--scene", scene, "MJCF scene")->check(CLI::ExistingFile)->capture_default_str();
@@ -50,6 +52,8 @@ int main(int argc, char** argv) {
   app.add_option("--hold", options.hold_s, "s on the gantry after the first command (<0: until SIGUSR2)");
   app.add_option("--safe-torque-off-after", options.safe_torque_off_after_s, "trip the switch after this many s "
                  "(SIGUSR1 trips it at any time)");
+  app.add_option("--radio", radio_texts, "T:CH=V[,CH=V...]: the transmitter's channel CH (0..15, or 'signal' for "
+                 "the link) at V in [-1, 1], T s after the release from the gantry; repeatable");
   app.add_option("--seed", options.seed, "sensor noise seed");
   app.add_flag("--no-noise", no_noise, "exact sensors (the actuation delay stays)");
   app.add_option("--summary", summary_path, "write the run's JSON summary here at exit");
@@ -63,6 +67,12 @@ int main(int argc, char** argv) {
     return Fail(e.what());
   }
   if (no_noise) options.noise.enabled = false;
+  for (const std::string& text : radio_texts) {
+    std::string radio_error;
+    const auto changes = csb::robot_emulator::ParseRadioChanges(text, &radio_error);
+    if (!changes) return Fail(radio_error);
+    options.radio_changes.insert(options.radio_changes.end(), changes->begin(), changes->end());
+  }
   if (!trace_path.empty()) options.trace_capacity = static_cast<size_t>(trace_max_s * 1e6 / options.period_us);
 
   std::string error;

@@ -13,18 +13,19 @@ BridgeCycle::BridgeCycle(const SupervisorConfig& supervisor) : supervisor_(super
 
 bool BridgeCycle::OnRobotDatagram(const uint8_t* datagram, int64_t now) {
   UnpackCassieOut(datagram + kHeaderSize, &robot_packet_);
-  if (!HasFiniteReadings(robot_packet_)) return false;  // its header is not trusted either: no loss accounting
+  // The robot sent it in its cycle whatever its readings: its header counts, or every bad reading would show up as
+  // a lost packet and shift the round-trip figure.
   header_.OnReceive(datagram);
   ++latest_sample_seq_;
   ToRobotOutput(robot_packet_, now, latest_sample_seq_, &robot_output_);
   supervisor_.OnRobotOutput(robot_output_);
-  return true;
+  return HasFiniteReadings(robot_packet_);
 }
 
 bool BridgeCycle::OnCommand(const csb::motor_command_t& command, int64_t now) {
   supervisor_.OnCommand(command, now);
-  if (command.sample_seq != latest_sample_seq_ || command_answered_seq_ == latest_sample_seq_) return false;
-  command_answered_seq_ = latest_sample_seq_;
+  if (command.sample_seq != latest_sample_seq_ || sample_answered()) return false;
+  MarkSampleAnswered();
   return true;
 }
 

@@ -45,11 +45,27 @@ std::array<double, kNumMotors> PerJointKind::PerMotor() const {
   return {hip_roll, hip_yaw, hip_pitch, knee, toe, hip_roll, hip_yaw, hip_pitch, knee, toe};
 }
 
+PerJointKind DriveTorqueLimits() {
+  return PerJointKind{kMotorTorqueLimit[kLeftHipRollMotor], kMotorTorqueLimit[kLeftHipYawMotor],
+                      kMotorTorqueLimit[kLeftHipPitchMotor], kMotorTorqueLimit[kLeftKneeMotor],
+                      kMotorTorqueLimit[kLeftFootMotor]};
+}
+
 std::optional<SupervisorConfig> ParseSupervisorConfig(const std::string& yaml_text, std::string* error) {
   try {
     const YAML::Node root = YAML::Load(yaml_text);
     SupervisorConfig c;
-    c.torque_limit = ParsePerJointKind(root, "torque_limit");
+    if (root["torque_limit"]) {  // optional: a narrower clamp than the drives', never a wider one
+      c.torque_limit = ParsePerJointKind(root, "torque_limit");
+      const auto limit = c.torque_limit.PerMotor();
+      for (int m = 0; m < kNumMotors; ++m) {
+        if (limit[m] > kMotorTorqueLimit[m]) {
+          *error = "field 'torque_limit' exceeds the drive's limit of " + std::string(kMotorNames[m]) + " (" +
+                   std::to_string(kMotorTorqueLimit[m]) + " N m, csb/cassie_joints.h)";
+          return std::nullopt;
+        }
+      }
+    }
     c.damping = ParsePerJointKind(root, "damping");
     c.velocity_limit = ParsePerJointKind(root, "velocity_limit");
     c.velocity_trip_samples = Required(root, "velocity_trip_samples", "").as<int>();

@@ -79,11 +79,14 @@ class BridgeThread {
       bridge_->Run(&stop_);
     });
   }
-  ~BridgeThread() {
+  ~BridgeThread() { Stop(); }
+  bool ok() const { return ok_; }
+  // Stops the loop; the bridge's own figures may then be read.
+  const HwBridge& Stop() {
     stop_ = 1;
     if (thread_.joinable()) thread_.join();
+    return *bridge_;
   }
-  bool ok() const { return ok_; }
 
  private:
   lcm::LCM lcm_;
@@ -183,8 +186,47 @@ void BM_LcmCommandToDatagram(benchmark::State& state) {
 }
 BENCHMARK(BM_LcmCommandToDatagram)->Iterations(3000)->UseRealTime();
 
+// The bridge's own sample-to-command figure (its answer_latency_* status counters): robot_output_t published ->
+// the motor command naming that sample received, with a stand-in controller answering every sample at once, the
+// robot sending every 0.5 ms. One iteration is one robot sample.
+void BM_SampleToCommandAnswer(benchmark::State& state) {
+  testing::RobotPeer peer;
+  BridgeThread bridge;
+  lcm::LCM lcm(csb::channel::kDefaultLcmUrl);
+  if (!peer.ok() || !bridge.ok() || !lcm.good()) {
+    state.SkipWithError(kNeedsNamespace);
+    return;
+  }
+  struct Answerer {
+    lcm::LCM* lcm;
+    void OnOutput(const lcm::ReceiveBuffer*, const std::string&, const csb::robot_output_t* msg) {
+      csb::motor_command_t command{};
+      command.utime = msg->utime;
+      command.sample_seq = msg->seq;
+      command.mode = csb::motor_command_t::MODE_TORQUE;
+      lcm->publish(csb::channel::kMotorCommand, &command);
+    }
+  } answerer{&lcm};
+  lcm.subscribe(csb::channel::kRobotOutput, &Answerer::OnOutput, &answerer);
+  const CassieOut robot_state = testing::TypicalState();
+  auto next = Clock::now();
+  for (auto _ : state) {
+    peer.SendState(robot_state);
+    DrainPeer(&peer);
+    next += std::chrono::microseconds(500);
+    while (Clock::now() < next) lcm.handleTimeout(0);
+  }
+  const LatencySummary s = bridge.Stop().answer_latency();
+  state.counters["answered"] = static_cast<double>(s.count);
+  state.counters["p50_us"] = static_cast<double>(s.p50_us);
+  state.counters["p90_us"] = static_cast<double>(s.p90_us);
+  state.counters["p99_us"] = static_cast<double>(s.p99_us);
+  state.counters["max_us"] = static_cast<double>(s.max_us);
+}
+BENCHMARK(BM_SampleToCommandAnswer)->Iterations(6000)->UseRealTime();
+
 // With the controller silent: robot datagram in -> the held output's datagram out, the answer deadline included
-// (HwBridgeTiming::answer_deadline_us, 150 us). It must stay well inside the robot's 500 us cycle.
+// (HwBridgeTiming::answer_deadline_us, 300 us). It must stay well inside the robot's 500 us cycle.
 void BM_StateToHeldDatagram(benchmark::State& state) {
   testing::RobotPeer peer;
   BridgeThread bridge;

@@ -69,14 +69,26 @@ TEST_F(BridgeCycleTest, TheDatagramCarriesTheSupervisorsOutputAndTheRobotsNumber
   EXPECT_EQ(last_header_[1], 41) << "the robot's number echoed";
 }
 
-TEST_F(BridgeCycleTest, ANonFiniteDatagramIsNotASampleAndNotAccounted) {
+TEST_F(BridgeCycleTest, ANonFiniteDatagramIsAnAccountedSampleThatIsNotPublished) {
   ASSERT_TRUE(Sample(1, 1000));
-  EXPECT_FALSE(Sample(2, 1500, /*finite=*/false));
-  EXPECT_EQ(cycle_.latest_sample_seq(), 0);
-  EXPECT_EQ(cycle_.header().stats().received, 1u);
+  EXPECT_FALSE(Sample(2, 1500, /*finite=*/false)) << "not to be published";
+  EXPECT_EQ(cycle_.latest_sample_seq(), 1) << "but it was the robot's sample: the estimator sees seq 1 missing";
+  EXPECT_EQ(cycle_.header().stats().received, 2u);
   ASSERT_TRUE(Sample(3, 2000));
-  EXPECT_EQ(cycle_.latest_sample_seq(), 1);
-  EXPECT_EQ(cycle_.header().stats().lost, 1u) << "the skipped number is the dropped datagram's";
+  EXPECT_EQ(cycle_.latest_sample_seq(), 2);
+  EXPECT_EQ(cycle_.header().stats().lost, 0u) << "its header counted: no loss shows";
+  EXPECT_EQ(cycle_.robot_output().seq, 2);
+}
+
+TEST_F(BridgeCycleTest, OneDatagramPerSampleACommandAfterTheDeadlinesSendIsHeldForTheNext) {
+  ASSERT_TRUE(Sample(1, 1000));
+  EXPECT_FALSE(cycle_.sample_answered());
+  cycle_.MarkSampleAnswered();  // the deadline's datagram went with the held output
+  EXPECT_FALSE(Command(0, 5.0, 1400)) << "its sample already had its datagram";
+  const CassieUserIn next = Datagram(1550);  // what the next sample's datagram carries
+  for (int m = 0; m < kNumMotors; ++m) EXPECT_NEAR(next.torque[m], 5.0, 1e-6) << "motor " << m;
+  ASSERT_TRUE(Sample(2, 1500));
+  EXPECT_TRUE(Command(1, 6.0, 1600)) << "a new sample, answered in time, goes at once";
 }
 
 TEST_F(BridgeCycleTest, EncodedMessagesDecodeBackToTheSample) {

@@ -31,7 +31,7 @@ namespace {
 using testing::RobotPeer;
 
 constexpr double kCommandTorque = 450;  // beyond every joint's clamp, below the out-of-range bound
-const std::array<double, kNumMotors> kClamped = {90, 60, 90, 200, 40, 90, 60, 90, 200, 40};
+const std::array<double, kNumMotors> kClamped = kMotorTorqueLimit;  // the drives' limits, the shipped clamp
 
 bool IsClampedCommand(const CassieUserIn& in) {
   for (int m = 0; m < kNumMotors; ++m)
@@ -53,6 +53,7 @@ struct Controller {
   bool commanding = false;
   int outputs = 0;
   int bad_outputs = 0;
+  int seq_gaps = 0;  // samples skipped in seq: a robot datagram the bridge accounted but did not publish
   int64_t last_utime = -1;
   int64_t last_seq = -1;
   std::map<std::string, int64_t> status;
@@ -60,7 +61,8 @@ struct Controller {
 
   void OnOutput(const lcm::ReceiveBuffer*, const std::string&, const csb::robot_output_t* msg) {
     ++outputs;
-    bool good = msg->utime > last_utime && msg->seq == last_seq + 1 && msg->radio_channel[8] == 1.0 &&
+    if (last_seq >= 0 && msg->seq != last_seq + 1) seq_gaps += static_cast<int>(msg->seq - last_seq - 1);
+    bool good = msg->utime > last_utime && msg->seq > last_seq && msg->radio_channel[8] == 1.0 &&
                 std::abs(msg->joint_position[kLeftTarsusEncoder] - 1.43) < 1e-6;
     for (int m = 0; m < kNumMotors; ++m)
       good = good && std::abs(msg->motor_velocity[m] - testing::TypicalVelocity(m)) < 1e-6 &&
@@ -95,7 +97,7 @@ class HwBridgeProcess : public ::testing::Test {
     if (pid_ == 0) {
       execl(HW_BRIDGE_BINARY, HW_BRIDGE_BINARY, "--robot-address", "127.0.0.3", "--robot-port", "25000",
             "--local-address", "127.0.0.100", "--local-port", "25001", "--lcm-url", csb::channel::kDefaultLcmUrl,
-            static_cast<char*>(nullptr));
+            "--no-board", static_cast<char*>(nullptr));
       _exit(127);
     }
   }
@@ -150,6 +152,21 @@ TEST_F(HwBridgeProcess, PacketsBecomeMessagesCommandsAreClampedAndSilenceDampsWi
   EXPECT_GE(clamped, 100);
   EXPECT_GE(controller_.outputs, 90);  // one per state sent, less the few still in flight
   EXPECT_EQ(controller_.bad_outputs, 0);
+  EXPECT_EQ(controller_.seq_gaps, 0);
+  PumpLcm(150);  // a status after the commands
+  // Every commanded sample's answer is timed; on loopback it takes well under a robot cycle.
+  EXPECT_GE(controller_.status["answer_latency_count"], 90);
+  EXPECT_GT(controller_.status["answer_latency_p50_us"], 0);
+  EXPECT_LE(controller_.status["answer_latency_p50_us"], controller_.status["answer_latency_p90_us"]);
+  EXPECT_LE(controller_.status["answer_latency_p90_us"], controller_.status["answer_latency_p99_us"]);
+  EXPECT_LE(controller_.status["answer_latency_p99_us"], controller_.status["answer_latency_max_us"]);
+  EXPECT_LT(controller_.status["answer_latency_p50_us"], 500);
+  std::printf("answer latency over %lld samples: p50 %lld, p90 %lld, p99 %lld, max %lld us\n",
+              static_cast<long long>(controller_.status["answer_latency_count"]),
+              static_cast<long long>(controller_.status["answer_latency_p50_us"]),
+              static_cast<long long>(controller_.status["answer_latency_p90_us"]),
+              static_cast<long long>(controller_.status["answer_latency_p99_us"]),
+              static_cast<long long>(controller_.status["answer_latency_max_us"]));
 
   controller_.commanding = false;
   // Datagrams after the last command: held command first, damping by 30 packets (15 ms at 2 kHz).
@@ -194,12 +211,13 @@ TEST_F(HwBridgeProcess, BadDatagramsAreDroppedAndCountedInTheStatus) {
   }
   PumpLcm(50);
   EXPECT_GT(controller_.outputs, outputs_before + 100);
-  EXPECT_EQ(controller_.bad_outputs, 0);  // the NaN packet never became a message
+  EXPECT_EQ(controller_.bad_outputs, 0);  // the NaN packet never became a message...
+  EXPECT_EQ(controller_.seq_gaps, 1);      // ...but it was a sample: its number is missing from seq
   EXPECT_EQ(controller_.status["udp_wrong_size"], 3);
   EXPECT_EQ(controller_.status["udp_foreign_sender"], 2);
   EXPECT_EQ(controller_.status["invalid_robot_packets"], 1);
   // Nothing is lost on loopback: a number skipped in the sequence is a datagram replaced by a newer one in the
-  // same drain (when the bridge was descheduled); the NaN packet may have superseded one without a skip.
+  // same drain (when the bridge was descheduled); the NaN packet's own number is accounted, not lost.
   EXPECT_LE(controller_.status["seq_lost"], controller_.status["udp_superseded"]);
   EXPECT_NE(controller_.status_detail.find("no_command"), std::string::npos) << controller_.status_detail;
   std::printf("status counters: udp_wrong_size %lld, udp_foreign_sender %lld, invalid_robot_packets %lld, "
@@ -222,20 +240,37 @@ std::string RunCapturing(const std::string& args, int* exit_code) {
   return out;
 }
 
-TEST(HwBridgeFlags, BadFlagsGiveAClearErrorAndANonZeroExit) {
+TEST(HwBridgeFlags, BadFlagsAndConfigurationExitWith2) {
   int code = 0;
-  std::string out = RunCapturing("--robot-port notaport", &code);
-  EXPECT_NE(code, 0);
+  std::string out = RunCapturing("--no-board --robot-port notaport", &code);
+  EXPECT_EQ(code, 2);
   EXPECT_NE(out.find("--robot-port"), std::string::npos) << out;
-  out = RunCapturing("--robot-address 10.10.300.3", &code);
-  EXPECT_NE(code, 0);
+  out = RunCapturing("--no-board --robot-address 10.10.300.3", &code);
+  EXPECT_EQ(code, 2);
   EXPECT_NE(out.find("robot address '10.10.300.3'"), std::string::npos) << out;
-  out = RunCapturing("--config /nonexistent.yaml", &code);
-  EXPECT_NE(code, 0);
+  out = RunCapturing("--no-board --config /nonexistent.yaml", &code);
+  EXPECT_EQ(code, 2);
   EXPECT_NE(out.find("/nonexistent.yaml"), std::string::npos) << out;
-  out = RunCapturing("--can-interface nosuchcan0 --local-address 127.0.0.100", &code);
-  EXPECT_NE(code, 0);
+  out = RunCapturing("--no-board --can-interface can0", &code);
+  EXPECT_EQ(code, 2) << "contradictory flags";
+}
+
+TEST(HwBridgeFlags, WithoutABoardInterfaceItRefusesToStartUnlessToldNoBoard) {
+  int code = 0;
+  const std::string out = RunCapturing("--local-address 127.0.0.100", &code);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(out.find("--can-interface"), std::string::npos) << out;
+  EXPECT_NE(out.find("--no-board"), std::string::npos) << out;
+}
+
+TEST(HwBridgeFlags, ATransportThatCannotBeOpenedExitsWith3) {
+  int code = 0;
+  std::string out = RunCapturing("--can-interface nosuchcan0 --local-address 127.0.0.100", &code);
+  EXPECT_EQ(code, 3);
   EXPECT_NE(out.find("nosuchcan0"), std::string::npos) << out;
+  out = RunCapturing("--no-board --local-address 192.0.2.77", &code);  // not an address of this namespace
+  EXPECT_EQ(code, 3);
+  EXPECT_NE(out.find("cannot bind"), std::string::npos) << out;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "heap_request_counter.h"
 
+#include "csb/hw_bridge/answer_latency.h"
 #include "csb/hw_bridge/board_can_protocol.h"
 #include "csb/hw_bridge/bridge_cycle.h"
 #include "csb/hw_bridge/cassie_out.h"
@@ -77,6 +78,7 @@ struct Bridge {
     command_bytes.resize(static_cast<size_t>(motor_command_t{}.getEncodedSize()));
   }
   BridgeCycle cycle;
+  AnswerLatency latency;  // recorded per sample, as HwBridge does
   motor_command_t command{};
   std::vector<uint8_t> command_bytes;  // the wire bytes LCM hands the bridge's subscription
   int64_t invalid_robot_packets = 0, commands_sent_at_once = 0, board_samples = 0, encode_errors = 0;
@@ -96,6 +98,7 @@ void RunCycle(int64_t k, RobotSide* robot, Bridge* bridge) {
   WriteCommand(k, &bridge->command_bytes);
   const int decoded =
       bridge->command.decode(bridge->command_bytes.data(), 0, static_cast<int>(bridge->command_bytes.size()));
+  if (decoded > 0) bridge->latency.Record(now, now + 100 + k % 37);
   if (decoded > 0 && bridge->cycle.OnCommand(bridge->command, now + 100)) ++bridge->commands_sent_at_once;
   bridge->cycle.WriteCommandDatagram(now + 100, command_datagram.data());
   robot->OnCommandDatagram(command_datagram.data());
@@ -141,6 +144,9 @@ TEST(HwBridgeRealTime, CyclesDoNotAllocate) {
   EXPECT_EQ(can.frames, static_cast<uint64_t>(kBoardFramesPerSample * cycles / kBoardEveryCycles));
   EXPECT_EQ(can.bad_checksum + can.wrong_length + can.unknown_id + can.incomplete_sets, 0u);
   EXPECT_NEAR(cycle.board_sensors().wheel_speed[0], 14.0, 0.01);
+  const LatencySummary latency = bridge.latency.Summary();
+  EXPECT_EQ(latency.count, static_cast<uint64_t>(cycles));
+  EXPECT_EQ(latency.max_us, 136);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@ if(TARGET csb_robot_emulator)
     test_robot_input_gate.cc
     test_board_frame_sink.cc
     test_robot_state_packet.cc
+    test_radio_schedule.cc
     test_emulator_trace.cc
     test_robot_emulator.cc)
   target_link_libraries(test_robot_emulator PRIVATE csb_robot_emulator GTest::gtest_main)
@@ -16,21 +17,26 @@ endif()
 
 find_program(CSB_IP_BINARY ip PATHS /usr/sbin /sbin)
 find_program(CSB_CHRT_BINARY chrt)
-if(TARGET robot_emulator AND TARGET hw_bridge AND TARGET estimator AND TARGET controller AND CSB_IP_BINARY
-   AND CSB_CHRT_BINARY)
+if(TARGET robot_emulator AND TARGET hw_bridge AND TARGET estimator AND TARGET controller AND TARGET operator
+   AND CSB_IP_BINARY AND CSB_CHRT_BINARY)
   add_executable(test_two_host_hil test_two_host_hil.cc hil_network.cc status_listener.cc trace_csv.cc)
   target_link_libraries(test_two_host_hil PRIVATE csb_process csb_common csb_lcmtypes lcm::lcm yaml-cpp
                         GTest::gtest_main)
   target_compile_definitions(test_two_host_hil PRIVATE
     ROBOT_EMULATOR="$<TARGET_FILE:robot_emulator>" HW_BRIDGE="$<TARGET_FILE:hw_bridge>"
-    ESTIMATOR="$<TARGET_FILE:estimator>" CONTROLLER="$<TARGET_FILE:controller>"
+    ESTIMATOR="$<TARGET_FILE:estimator>" CONTROLLER="$<TARGET_FILE:controller>" OPERATOR="$<TARGET_FILE:operator>"
     CONTROLLER_CONFIG="${PROJECT_SOURCE_DIR}/controller/config/controller.yaml"
     HW_BRIDGE_CONFIG="${CSB_HW_BRIDGE_CONFIG}" IP_BINARY="${CSB_IP_BINARY}" CHRT_BINARY="${CSB_CHRT_BINARY}")
-  add_dependencies(test_two_host_hil robot_emulator hw_bridge estimator controller)
+  add_dependencies(test_two_host_hil robot_emulator hw_bridge estimator controller operator)
   # Not under CSB_NETNS: the test makes its own two namespaces. About 30 s of wall time (20 s of standing).
   add_test(NAME hw_bridge_hil.TwoHostHil.StandsOnTheBoardThenDampsWhenTheControllerDies
            COMMAND test_two_host_hil --gtest_filter=TwoHostHil.StandsOnTheBoardThenDampsWhenTheControllerDies)
   set_tests_properties(hw_bridge_hil.TwoHostHil.StandsOnTheBoardThenDampsWhenTheControllerDies PROPERTIES
+                       TIMEOUT 180 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" RUN_SERIAL TRUE LABELS wallclock)
+  # About 40 s of wall time: start-up, 30 s of riding, 3 s of standing after the radio's switch.
+  set(csb_ride_test TwoHostHil.RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTheRadioSwitch)
+  add_test(NAME hw_bridge_hil.${csb_ride_test} COMMAND test_two_host_hil --gtest_filter=${csb_ride_test})
+  set_tests_properties(hw_bridge_hil.${csb_ride_test} PROPERTIES
                        TIMEOUT 180 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" RUN_SERIAL TRUE LABELS wallclock)
 endif()
 

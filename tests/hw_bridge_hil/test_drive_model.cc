@@ -9,9 +9,10 @@ namespace {
 
 TEST(DriveModel, CassieLimitsAtRestAndNoLoadSpeeds) {
   const DriveLimits d = CassieDriveLimits();
-  EXPECT_NEAR(d.torque_limit[kLeftHipRollMotor], 140.63, 1e-9);
-  EXPECT_NEAR(d.torque_limit[kRightKneeMotor], 216.16, 1e-9);
-  EXPECT_NEAR(d.torque_limit[kRightFootMotor], 45.14, 1e-9);
+  // The stack's one set of drive limits: 4.5, 12.2, 0.9 N m motor side through the gears 25, 16, 50.
+  EXPECT_NEAR(d.torque_limit[kLeftHipRollMotor], 4.5 * 25, 1e-9);
+  EXPECT_NEAR(d.torque_limit[kRightKneeMotor], 12.2 * 16, 1e-9);
+  EXPECT_NEAR(d.torque_limit[kRightFootMotor], 0.9 * 50, 1e-9);
   EXPECT_NEAR(d.no_load_speed[kLeftHipPitchMotor], 1300 * 2 * M_PI / 60 / 16, 1e-9);  // 8.51 rad/s
   EXPECT_NEAR(d.no_load_speed[kLeftFootMotor], 5500 * 2 * M_PI / 60 / 50, 1e-9);
 }

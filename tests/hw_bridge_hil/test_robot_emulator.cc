@@ -47,7 +47,7 @@ class RobotEmulatorCycle : public ::testing::Test {
   std::unique_ptr<RobotEmulator> emulator_;
 };
 
-TEST_F(RobotEmulatorCycle, AnswersEachCommandAndAppliesItSixCyclesLater) {
+TEST_F(RobotEmulatorCycle, SendsEveryCycleAndAppliesACommandSixCyclesLater) {
   SendCommand(20.0f, 7);
   int64_t t = 1000000;
   emulator_->Cycle(t, false, false);
@@ -61,7 +61,11 @@ TEST_F(RobotEmulatorCycle, AnswersEachCommandAndAppliesItSixCyclesLater) {
     emulator_->Cycle(t += 500, false, false);
   }
   EXPECT_NEAR(AppliedKnee(), 20.0, 1e-4);
-  EXPECT_EQ(emulator_->counters().replies, 1u) << "no packet, no answer";
+  EXPECT_EQ(emulator_->counters().replies, 7u) << "a state packet every cycle, command or not";
+  EXPECT_EQ(emulator_->counters().cycles_with_command, 1u);
+  ASSERT_TRUE(pc_.DrainNewest(reply.data(), reply.size()));
+  EXPECT_EQ(reply[0], 1) << "no command since: the robot's number unchanged";
+  EXPECT_EQ(reply[1], 7) << "the last command's header repeated";
 }
 
 TEST_F(RobotEmulatorCycle, ZeroesTenMillisecondsAfterTheLastPacket) {

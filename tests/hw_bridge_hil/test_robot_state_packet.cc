@@ -15,7 +15,9 @@ TEST(RobotStatePacket, CarriesReadingsLimitsAndTheSwitch) {
   sensed.is_calibrated = true;
   std::array<double, kNumMotors> limit{};
   limit.fill(100.0);
-  FillRobotStatePacket(sensed, limit, false, &packet);
+  RadioState radio = DefaultRadio();
+  radio.channel[6] = 1.0f;
+  FillRobotStatePacket(sensed, limit, radio, false, &packet);
   std::array<uint8_t, hw_bridge::kCassieOutSize> wire{};
   hw_bridge::PackCassieOut(packet, wire.data());
   hw_bridge::CassieOut decoded;
@@ -26,10 +28,16 @@ TEST(RobotStatePacket, CarriesReadingsLimitsAndTheSwitch) {
   EXPECT_NEAR(out.motor_torque_limit[kLeftFootMotor], 100.0, 1e-6);
   EXPECT_NEAR(out.radio_channel[8], 1.0, 1e-9);
   EXPECT_TRUE(out.radio_signal_good);
+  EXPECT_NEAR(out.radio_channel[6], 1.0, 1e-9) << "the transmitter's channels reach the user PC";
   EXPECT_NEAR(decoded.left_leg.drives[2].gear_ratio, 16.0, 1e-6);
 
-  FillRobotStatePacket(sensed, limit, true, &packet);
+  FillRobotStatePacket(sensed, limit, radio, true, &packet);
   EXPECT_LT(packet.radio.channel[8], 1.0f);  // hw_bridge reads this as safe-torque-off
+
+  radio.signal_good = false;
+  FillRobotStatePacket(sensed, limit, radio, false, &packet);
+  hw_bridge::ToRobotOutput(packet, 0, 0, &out);
+  EXPECT_FALSE(out.radio_signal_good) << "a lost radio link shows in the robot's output";
 }
 
 }  // namespace

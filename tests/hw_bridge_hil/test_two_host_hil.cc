@@ -3,6 +3,8 @@
 // controller --mode stand in a "user PC" namespace at 10.10.10.100, LCM on the PC's loopback (ttl=0), the two
 // joined by a veth pair. Cassie must stand on the board for 20 s; then the controller is SIGKILLed and the robot
 // must be in damping within 15 ms; then hw_bridge is killed and the robot must zero its own inputs after 10 ms.
+// A second case rides: the operator process reads the emulated radio (mode switch to ride, full speed stick with
+// the knob at 0.5 m/s) and the same controller binary rides for 30 s from rest, then the switch goes to stand.
 // Needs root (network namespaces); skipped with a message otherwise.
 #include <signal.h>
 #include <time.h>
@@ -169,7 +171,7 @@ class TwoHostHil : public ::testing::Test {
 
   std::string Logs() const {
     std::string s;
-    for (const char* name : {"robot_emulator", "hw_bridge", "estimator", "controller"}) {
+    for (const char* name : {"robot_emulator", "hw_bridge", "estimator", "controller", "operator"}) {
       s += std::string("---- ") + name + ".log\n" + process::ReadFile(dir_ + "/" + name + ".log");
     }
     return s;
@@ -337,6 +339,133 @@ TEST_F(TwoHostHil, StandsOnTheBoardThenDampsWhenTheControllerDies) {
   EXPECT_EQ(bridge_wrong_size, 0);
   EXPECT_GT(bridge_board, 0);
   EXPECT_EQ(bridge_can_errors, 0);
+  if (HasFailure()) std::fputs(Logs().c_str(), stdout);
+}
+
+// The SIL velocity test's bounds (tests/system/test_scenarios.cc, VelocityTrackingFromRest) and its radio.
+constexpr double kRideSeconds = 30.0, kStandAfterRideSeconds = 3.0;
+constexpr double kRideSpeed = 0.5;
+// Knob at -0.25: 0.2 + 0.375 * (1.0 - 0.2) = 0.5 m/s speed limit (tools/operator/config/operator.yaml), full stick.
+constexpr char kRideRadio[] = "0:6=1,0=1,4=-0.25";
+constexpr char kStandRadio[] = "30:6=0";
+constexpr double kFallDrop = 0.3;  // pelvis this far below its release height: fallen (the scenario metrics' rule)
+
+TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTheRadioSwitch) {
+  const std::string board_socket = dir_ + "/board.sock";
+  const std::string summary_path = dir_ + "/summary.json", trace_path = dir_ + "/trace.csv";
+  std::printf("HIL ride: namespaces %s, %s; real-time priority %s\n", network_->robot_namespace().c_str(),
+              network_->pc_namespace().c_str(), realtime_ ? "SCHED_FIFO" : "unavailable");
+  process::ChildProcess emulator(
+      network_->InRobot(Rt(30, {ROBOT_EMULATOR, "--board-socket", board_socket, "--hold", "-1", "--radio", kRideRadio,
+                                "--radio", kStandRadio, "--summary", summary_path, "--trace", trace_path,
+                                "--trace-max-s", "80"})),
+      dir_ + "/robot_emulator.log");
+  for (int i = 0; i < 200 && access(board_socket.c_str(), F_OK) != 0 && emulator.Running(); ++i) usleep(50000);
+  ASSERT_EQ(access(board_socket.c_str(), F_OK), 0) << "robot_emulator did not start\n" << Logs();
+  process::ChildProcess bridge(network_->InPc(Rt(25, {HW_BRIDGE, "--can-socket", board_socket, "--lcm-url", kLcmUrl})),
+                               dir_ + "/hw_bridge.log");
+  process::ChildProcess estimator(network_->InPc(Rt(20, {ESTIMATOR, "--lcm-url", kLcmUrl})), dir_ + "/estimator.log");
+  process::ChildProcess controller(
+      network_->InPc(Rt(20, {CONTROLLER, "--config", CONTROLLER_CONFIG, "--lcm-url", kLcmUrl})),
+      dir_ + "/controller.log");  // in damping until the operator's first command
+  process::ChildProcess radio(network_->InPc(Rt(15, {OPERATOR, "--lcm-url", kLcmUrl})), dir_ + "/operator.log");
+  StatusListener bridge_status(network_->pc_namespace(), kLcmUrl, "STATUS_hw_bridge");
+  StatusListener operator_status(network_->pc_namespace(), kLcmUrl, "STATUS_operator");
+  const std::vector<process::ChildProcess*> all = {&emulator, &bridge, &estimator, &controller, &radio};
+
+  bool commanding = false;
+  for (int i = 0; i < 600 && !commanding; ++i) {
+    ASSERT_TRUE(SleepWhileAlive(0.05, all)) << "a process exited during start-up\n" << Logs();
+    const auto status = bridge_status.Latest();
+    commanding = status && status->detail.rfind("supervisor command", 0) == 0;
+  }
+  ASSERT_TRUE(commanding) << "hw_bridge never forwarded controller commands\n" << Logs();
+  ASSERT_TRUE(SleepWhileAlive(1.0, all)) << Logs();
+  const auto before_release = operator_status.Latest();
+  ASSERT_TRUE(before_release) << "no STATUS_operator\n" << Logs();
+  EXPECT_EQ(before_release->detail, "radio: stand") << "on the gantry the mode switch is at stand";
+  emulator.Signal(SIGUSR2);  // lowered from the gantry: the radio's schedule starts, the switch goes to ride
+  ASSERT_TRUE(SleepWhileAlive(kRideSeconds * 0.5, all)) << "a process exited while riding\n" << Logs();
+  const auto riding = operator_status.Latest();
+  ASSERT_TRUE(riding);
+  EXPECT_EQ(riding->detail, "radio: ride");
+  ASSERT_TRUE(SleepWhileAlive(kRideSeconds * 0.5 + kStandAfterRideSeconds + 0.5, all)) << Logs();
+  const auto standing = operator_status.Latest();
+  const int64_t answer_p50 = bridge_status.Counter("answer_latency_p50_us");
+  const int64_t answer_p99 = bridge_status.Counter("answer_latency_p99_us");
+  const int64_t answer_max = bridge_status.Counter("answer_latency_max_us");
+  const int64_t late_commands = bridge_status.Counter("late_commands");
+  const int64_t bridge_received = bridge_status.Counter("seq_received");
+  const int64_t bridge_lost = bridge_status.Counter("seq_lost");
+  const int64_t robot_outputs = bridge_status.Counter("robot_outputs");
+  emulator.Signal(SIGTERM);
+  ASSERT_EQ(emulator.Wait(20), 0) << Logs();
+  for (process::ChildProcess* p : {&radio, &controller, &estimator, &bridge}) p->Signal(SIGTERM);
+
+  const YAML::Node summary = YAML::LoadFile(summary_path);
+  TraceTable table;
+  std::string error;
+  ASSERT_TRUE(ReadTraceCsv(trace_path, &table, &error)) << error;
+  const TraceAnalysis trace(table, SupervisorDamping());
+  ASSERT_TRUE(trace.complete());
+  const TraceColumns& c = trace.columns();
+  const int64_t release_us = summary["release_us"].as<int64_t>();
+  const size_t release_row = trace.RowAt(release_us);
+  ASSERT_LT(release_row + 1, trace.size());
+  const double z0 = trace.Value(release_row, c.pelvis_z), x0 = trace.Value(release_row, c.board_x);
+  const int64_t stand_us = release_us + static_cast<int64_t>(kRideSeconds * 1e6);
+  const int64_t end_us = stand_us + static_cast<int64_t>(kStandAfterRideSeconds * 1e6);
+  ASSERT_GE(trace.Time(trace.size() - 1), end_us) << "the trace ends before the stand phase";
+
+  // The SIL metrics on the robot's ground truth: board speed every 10 ms (over the 10 ms before), drift across the
+  // initial direction of travel (+y, as the scene starts), the fall rule; windows from the release.
+  double speed_sum = 0, speed_sq = 0, lateral_drift = 0, fall_time_s = -1;
+  size_t n_last10 = 0, robot_timeouts = 0;
+  const size_t step = 20;  // trace rows per 10 ms
+  for (size_t i = release_row + step; i < trace.size() && trace.Time(i) < end_us; i += step) {
+    const double t = (trace.Time(i) - release_us) * 1e-6;
+    const double dt = (trace.Time(i) - trace.Time(i - step)) * 1e-6;
+    const double speed = std::hypot(trace.Value(i, c.board_x) - trace.Value(i - step, c.board_x),
+                                    trace.Value(i, c.board_y) - trace.Value(i - step, c.board_y)) /
+                         std::max(dt, 1e-6);
+    if (fall_time_s < 0 && trace.Value(i, c.pelvis_z) < z0 - kFallDrop) fall_time_s = t;
+    if (trace.Time(i) >= stand_us) continue;
+    lateral_drift = std::max(lateral_drift, std::fabs(trace.Value(i, c.board_x) - x0));
+    if (t >= kRideSeconds - 10.0) {
+      speed_sum += speed;
+      speed_sq += (speed - kRideSpeed) * (speed - kRideSpeed);
+      ++n_last10;
+    }
+  }
+  for (size_t i = release_row + 1; i < trace.size() && trace.Time(i) < end_us; ++i) {
+    if (trace.Value(i, c.state) == 2 && trace.Value(i - 1, c.state) != 2) ++robot_timeouts;
+  }
+  ASSERT_GT(n_last10, 100u) << "the last 10 s of the ride are missing from the trace";
+  const double mean_speed = speed_sum / n_last10, rms_error = std::sqrt(speed_sq / n_last10);
+  const double end_speed = std::hypot(
+      trace.Value(trace.RowAt(end_us), c.board_x) - trace.Value(trace.RowAt(end_us - 10000), c.board_x),
+      trace.Value(trace.RowAt(end_us), c.board_y) - trace.Value(trace.RowAt(end_us - 10000), c.board_y)) / 0.01;
+  std::printf("HIL ride: mean speed last 10 s %.4f m/s, RMS error %.4f m/s, lateral drift %.4f m, fell %s, "
+              "board speed %.3f m/s %.0f s after the switch to stand, robot timeouts %zu, late cycles %s "
+              "(max %s us)\n",
+              mean_speed, rms_error, lateral_drift, fall_time_s < 0 ? "no" : std::to_string(fall_time_s).c_str(),
+              end_speed, kStandAfterRideSeconds, robot_timeouts, summary["late_cycles"].as<std::string>().c_str(),
+              summary["max_late_us"].as<std::string>().c_str());
+  std::printf("HIL ride: hw_bridge answer latency p50 %lld p99 %lld max %lld us, late commands %lld of %lld "
+              "samples, header received %lld lost %lld; robot cycles with a command %s of %s\n",
+              static_cast<long long>(answer_p50), static_cast<long long>(answer_p99),
+              static_cast<long long>(answer_max), static_cast<long long>(late_commands),
+              static_cast<long long>(robot_outputs), static_cast<long long>(bridge_received),
+              static_cast<long long>(bridge_lost), summary["cycles_with_command"].as<std::string>().c_str(),
+              summary["cycles"].as<std::string>().c_str());
+
+  EXPECT_LT(fall_time_s, 0) << "fell at " << fall_time_s << " s after the release";
+  EXPECT_NEAR(mean_speed, kRideSpeed, 0.05);
+  EXPECT_LT(rms_error, 0.05);
+  EXPECT_LT(lateral_drift, 0.2);
+  ASSERT_TRUE(standing);
+  EXPECT_EQ(standing->detail, "radio: stand") << "the switch to stand reached the operator";
+  EXPECT_LE(robot_timeouts, 2u) << "the robot's own input timeout fired while the stack was up";
   if (HasFailure()) std::fputs(Logs().c_str(), stdout);
 }
 

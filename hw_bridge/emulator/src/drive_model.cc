@@ -11,11 +11,10 @@ constexpr double kRpmToRadPerSecond = 2.0 * M_PI / 60.0;
 }  // namespace
 
 DriveLimits CassieDriveLimits() {
-  constexpr std::array<double, kMotorsPerLeg> torque = {140.63, 140.63, 216.16, 216.16, 45.14};
   constexpr std::array<double, kMotorsPerLeg> rpm = {2900, 2900, 1300, 1300, 5500};
   DriveLimits drives;
   for (int m = 0; m < kNumMotors; ++m) {
-    drives.torque_limit[m] = torque[m % kMotorsPerLeg];
+    drives.torque_limit[m] = kMotorTorqueLimit[m];
     drives.no_load_speed[m] = rpm[m % kMotorsPerLeg] * kRpmToRadPerSecond / kMotorGearRatio[m];
   }
   return drives;

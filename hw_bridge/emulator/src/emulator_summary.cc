@@ -32,6 +32,7 @@ std::string RobotEmulator::SummaryJson() const {
   Append(&s, "  \"simulated_s\": %.4f,\n  \"mujoco_warnings\": %" PRId64 ",\n", sim_->time(), sim_->warning_count());
   Append(&s, "  \"commands\": %" PRIu64 ",\n  \"non_finite_commands\": %" PRIu64 ",\n  \"replies\": %" PRIu64 ",\n",
          gate.commands, gate.non_finite_commands, counters_.replies);
+  Append(&s, "  \"cycles_with_command\": %" PRIu64 ",\n", counters_.cycles_with_command);
   Append(&s, "  \"drive_clamps\": %" PRIu64 ",\n", counters_.drive_clamps);
   Append(&s,
          "  \"udp\": {\"datagrams\": %" PRIu64 ", \"kept\": %" PRIu64 ", \"superseded\": %" PRIu64

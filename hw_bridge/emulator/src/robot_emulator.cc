@@ -28,6 +28,7 @@ RobotEmulator::RobotEmulator(std::unique_ptr<CassieBoardSim> sim, hw_bridge::Udp
       sensors_(options.noise, options.seed),
       delay_(options.noise.torque_delay_steps),
       gate_(options.command_timeout_us),
+      radio_(DefaultRadio(), options.radio_changes),
       trace_(options.trace_capacity),
       held_(options.hold_s != 0.0),
       packet_(MakeRobotStatePacket()) {
@@ -59,11 +60,15 @@ void RobotEmulator::UpdateHold(int64_t now_us, bool release) {
 
 void RobotEmulator::Cycle(int64_t now_us, bool safe_torque_off, bool release) {
   const bool received = TakeCommand(now_us);
+  if (received) ++counters_.cycles_with_command;
   UpdateHold(now_us, release);
+  const double since_release_s = !held_ && release_us_ >= 0 ? (now_us - release_us_) * 1e-6 : -1.0;
+  const RadioState& radio = radio_.At(since_release_s);
+  safe_torque_off = safe_torque_off || !(radio.channel[8] >= 1.0f);
   // The sensors are read at the tick and their packet leaves before the physics of the cycle is stepped, as on the
   // robot: the user PC gets the whole cycle to answer, and what it answers is applied from the next tick on.
-  FillRobotStatePacket(sensed_, torque_limit_, safe_torque_off, &packet_);
-  if (received) SendState();  // the robot answers each command packet it took in
+  FillRobotStatePacket(sensed_, torque_limit_, radio, safe_torque_off, &packet_);
+  SendState();  // every cycle, command or not, as the robot's 2 kHz loop
   if (counters_.cycles % 2 == 0) SendBoardSample();  // the board node runs at 1 kHz
 
   torque_ = delay_.Push(gate_.Update(now_us, safe_torque_off));

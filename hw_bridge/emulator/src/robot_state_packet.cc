@@ -39,13 +39,16 @@ hw_bridge::CassieOut MakeRobotStatePacket() {
 }
 
 void FillRobotStatePacket(const csb::robot_output_t& sensed, const std::array<double, kNumMotors>& torque_limit,
-                          bool safe_torque_off, hw_bridge::CassieOut* packet) {
+                          const RadioState& radio, bool safe_torque_off, hw_bridge::CassieOut* packet) {
   hw_bridge::FromRobotOutput(sensed, packet);
   for (int m = 0; m < kNumMotors; ++m) {
     hw_bridge::CassieLeg& leg = m < kMotorsPerLeg ? packet->left_leg : packet->right_leg;
     leg.drives[m % kMotorsPerLeg].torque_limit = static_cast<float>(torque_limit[m]);
   }
-  packet->radio.channel[8] = safe_torque_off ? 0.0f : 1.0f;
+  packet->radio.channel = radio.channel;
+  packet->radio.channel[8] = safe_torque_off ? 0.0f : radio.channel[8];
+  packet->radio.radio_receiver_signal_good = radio.signal_good ? 1 : 0;
+  packet->radio.receiver_medulla_signal_good = 1;
   ++packet->pelvis.medulla_counter;
   ++packet->left_leg.medulla_counter;
   ++packet->right_leg.medulla_counter;

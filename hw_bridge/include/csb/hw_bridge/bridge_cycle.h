@@ -33,13 +33,20 @@ class BridgeCycle {
  public:
   explicit BridgeCycle(const SupervisorConfig& supervisor);
 
-  // A robot datagram of kRobotDatagramSize bytes, read at monotonic time now (us). False when its readings are not
-  // finite: to be dropped and counted, its header not accounted. True when it is the newest sample, robot_output().
+  // A robot datagram of kRobotDatagramSize bytes, read at monotonic time now (us). It is always a sample: its
+  // header is accounted, it takes the next sample number and the supervisor sees it (its stop switch, and a
+  // non-finite speed counts towards the velocity trip). False when a motor or joint reading is not finite: then it
+  // is not to be published (the estimator sees a gap of one in seq). True: robot_output() is the newest sample.
   bool OnRobotDatagram(const uint8_t* datagram, int64_t now);
 
-  // The controller's command at now. True when it answers the newest sample and is the first command to do so:
-  // the caller sends it at once. A command for an older sample only updates what the supervisor holds.
+  // The controller's command at now. True when it answers the newest sample and that sample has had no datagram
+  // yet: the caller sends it at once. Otherwise (an older sample, or the deadline's datagram already went) it only
+  // updates what the supervisor holds, which the next sample's datagram carries: one datagram per robot sample.
   bool OnCommand(const csb::motor_command_t& command, int64_t now);
+
+  // The newest sample has had its datagram (the controller's command, or the held output at the deadline).
+  void MarkSampleAnswered() { answered_seq_ = latest_sample_seq_; }
+  bool sample_answered() const { return answered_seq_ == latest_sample_seq_; }
 
   // The supervisor's output at now as the kCommandDatagramSize-byte command datagram.
   void WriteCommandDatagram(int64_t now, uint8_t* datagram);
@@ -80,7 +87,7 @@ class BridgeCycle {
   std::array<double, kNumMotors> torque_{};
   std::vector<uint8_t> encode_buffer_;  // sized at construction for every message encoded per cycle
   int64_t latest_sample_seq_ = -1;
-  int64_t command_answered_seq_ = -1;  // newest sample the controller's own command was sent for
+  int64_t answered_seq_ = -1;  // newest sample a datagram was sent for
 };
 
 }  // namespace csb::hw_bridge

@@ -1,15 +1,19 @@
-// The bridge's heartbeat: health state and every drop, loss and transition counter as process_status_t.
+// The bridge's heartbeat on STATUS_hw_bridge through the shared StatusPublisher: health state, every drop, loss and
+// transition counter, and the answer latency's percentiles. Counters are registered once at construction.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
-#include <csb/process_status_t.hpp>
+#include <lcm/lcm-cpp.hpp>
 
+#include "csb/hw_bridge/answer_latency.h"
 #include "csb/hw_bridge/board_can_protocol.h"
 #include "csb/hw_bridge/can_transport.h"
 #include "csb/hw_bridge/safety_supervisor.h"
 #include "csb/hw_bridge/sequence_header.h"
 #include "csb/hw_bridge/udp_transport.h"
+#include "csb/lcm_util/status_publisher.h"
 
 namespace csb::hw_bridge {
 
@@ -23,10 +27,26 @@ struct StatusInputs {
   SupervisorMode mode;
   const BoardCanCounters& board;
   CanTransportCounters can;
+  LatencySummary answer_latency;
   bool board_attached;
   bool robot_live;  // a robot packet came recently
 };
 
-csb::process_status_t MakeStatus(const StatusInputs& in, int64_t wall_utime);
+// The status state for the supervisor's mode and the robot link.
+int8_t BridgeStatusState(SupervisorMode mode, bool robot_live);
+
+class BridgeStatus {
+ public:
+  explicit BridgeStatus(lcm::LCM* lcm);
+
+  // Copies the inputs into the counters and publishes at now_us (monotonic).
+  void Publish(const StatusInputs& in, int64_t now_us);
+
+ private:
+  StatusPublisher publisher_;
+  std::array<int, 64> index_{};
+  int registered_ = 0;
+  int Register(const char* name);
+};
 
 }  // namespace csb::hw_bridge

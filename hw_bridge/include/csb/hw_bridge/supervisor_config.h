@@ -1,4 +1,6 @@
-// Limits of the safety supervisor, read from YAML (hw_bridge/config/hw_bridge.yaml); every field is required.
+// Limits of the safety supervisor, read from YAML (hw_bridge/config/hw_bridge.yaml); every field is required but
+// torque_limit, whose default is the drives' own limits (kMotorTorqueLimit, csb/cassie_joints.h) and which may only
+// narrow them.
 #pragma once
 
 #include <array>
@@ -22,8 +24,11 @@ struct PerJointKind {
   std::array<double, kNumMotors> PerMotor() const;
 };
 
+// The drives' joint-side torque limits, from the one table of csb/cassie_joints.h (the legs are symmetric).
+PerJointKind DriveTorqueLimits();
+
 struct SupervisorConfig {
-  PerJointKind torque_limit{90, 60, 90, 200, 40};   // N m, clamp of every command
+  PerJointKind torque_limit = DriveTorqueLimits();  // N m, clamp of every command: at most the drives' limits
   PerJointKind damping{8, 8, 8, 8, 2};              // N m s/rad of the fallback: tau = -damping * velocity
   PerJointKind velocity_limit{12, 12, 9, 9, 12};    // rad/s, trip level
   int velocity_trip_samples = 5;       // consecutive robot samples over the limit that trip

@@ -13,8 +13,9 @@ struct DriveLimits {
   std::array<double, kNumMotors> no_load_speed{};  // joint side, rad/s
 };
 
-// The robot's drives: 140.63, 140.63, 216.16, 216.16, 45.14 N m at rest per leg; no-load speeds 2900, 2900, 1300,
-// 1300, 5500 rpm motor side, through the gear ratios of csb/cassie_joints.h.
+// The robot's drives: at rest the joint-side limits of csb/cassie_joints.h (kMotorTorqueLimit: 4.5, 4.5, 12.2,
+// 12.2, 0.9 N m motor side through the gears, as Agility's simulator clamps), the one set the whole stack uses;
+// no-load speeds 2900, 2900, 1300, 1300, 5500 rpm motor side, through the gear ratios of csb/cassie_joints.h.
 DriveLimits CassieDriveLimits();
 
 // The limit of one drive at joint speed `velocity`; a non-finite speed leaves no torque.

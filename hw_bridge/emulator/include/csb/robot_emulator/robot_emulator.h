@@ -1,5 +1,6 @@
 // The robot emulator: the MuJoCo scene of sim_bridge behind the real robot's interfaces. Each 0.5 ms cycle it takes
-// the newest cassie_user_in_t datagram and answers it with a cassie_out_t datagram of the sensors read at the tick
+// the newest cassie_user_in_t datagram, if one came, and sends a cassie_out_t datagram of the sensors read at the
+// tick whether or not one came, with the header of the last command received, as the robot's own 2 kHz loop does
 // (every second cycle the board node's four CAN frames go out too); then the command passes through the robot's
 // input rules (hold, 10 ms timeout, safe-torque-off), the ~3 ms actuation delay and the speed-derated drive limits,
 // and the simulation steps through the cycle.
@@ -12,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <csb/board_sensors_t.hpp>
 #include <csb/ground_truth_t.hpp>
@@ -28,6 +30,7 @@
 #include "csb/robot_emulator/board_frame_sink.h"
 #include "csb/robot_emulator/drive_model.h"
 #include "csb/robot_emulator/emulator_trace.h"
+#include "csb/robot_emulator/radio_schedule.h"
 #include "csb/robot_emulator/robot_input_gate.h"
 #include "csb/robot_emulator/robot_state_packet.h"
 #include "sensor_model.h"
@@ -47,6 +50,9 @@ struct EmulatorOptions {
   SensorNoiseConfig noise;  // sensor imperfections; its torque_delay_steps is the actuation delay
   DriveLimits drives = CassieDriveLimits();
   size_t trace_capacity = 0;  // cycles recorded for the trace file
+  // The operator's transmitter: channel values changed at times after the release (channel 8 below 1 engages
+  // safe-torque-off, as the robot's switch does).
+  std::vector<RadioChange> radio_changes;
 };
 
 // Flags the loop reads each cycle (set by signal handlers in the process).
@@ -60,7 +66,8 @@ struct EmulatorCounters {
   uint64_t cycles = 0;
   uint64_t late_cycles = 0;   // started more than one period after their slot
   int64_t max_late_us = 0;
-  uint64_t replies = 0;       // state datagrams sent, one per cycle that took in a command
+  uint64_t replies = 0;       // state datagrams sent, one per cycle
+  uint64_t cycles_with_command = 0;  // cycles that took in a command datagram
   uint64_t board_samples = 0;
   uint64_t drive_clamps = 0;  // torques cut to a drive's derated limit
 };
@@ -72,8 +79,8 @@ class RobotEmulator {
   RobotEmulator(const RobotEmulator&) = delete;
   RobotEmulator& operator=(const RobotEmulator&) = delete;
 
-  // One robot cycle at monotonic time now_us: take the newest command, answer it with the sensors read at this
-  // tick, then step the physics through the cycle.
+  // One robot cycle at monotonic time now_us: take the newest command, send the sensors read at this tick, then
+  // step the physics through the cycle.
   void Cycle(int64_t now_us, bool safe_torque_off, bool release);
 
   // Cycles on an absolute 2 kHz schedule until *controls.stop or the duration. Returns 0.
@@ -101,6 +108,7 @@ class RobotEmulator {
   SensorModel sensors_;
   TorqueDelayLine delay_;
   RobotInputGate gate_;
+  RadioSchedule radio_;
   hw_bridge::SequenceHeader header_;
   EmulatorTrace trace_;
   EmulatorCounters counters_;

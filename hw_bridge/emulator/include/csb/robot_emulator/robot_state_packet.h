@@ -9,6 +9,7 @@
 #include <csb/robot_output_t.hpp>
 
 #include "csb/hw_bridge/cassie_out.h"
+#include "csb/robot_emulator/radio_schedule.h"
 
 namespace csb::robot_emulator {
 
@@ -16,8 +17,8 @@ namespace csb::robot_emulator {
 hw_bridge::CassieOut MakeRobotStatePacket();
 
 // Copies this cycle's readings into *packet: `sensed` as robot_output_t holds them, each drive's derated torque
-// limit, and radio channel[8] at 0 when the switch is engaged (1 otherwise).
+// limit, the radio's channels and link flags, with channel[8] at 0 when the switch is engaged.
 void FillRobotStatePacket(const csb::robot_output_t& sensed, const std::array<double, kNumMotors>& torque_limit,
-                          bool safe_torque_off, hw_bridge::CassieOut* packet);
+                          const RadioState& radio, bool safe_torque_off, hw_bridge::CassieOut* packet);
 
 }  // namespace csb::robot_emulator

@@ -1,0 +1,136 @@
+// The teleop binary in a real terminal (a private tmux server inside the test's network namespace): keys sent with
+// tmux send-keys change the operator_command_t it publishes, and the pane shows the live status line.
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <csb/board_state_t.hpp>
+#include <csb/operator_command_t.hpp>
+#include <csb/process_status_t.hpp>
+
+#include "csb/channels.h"
+
+namespace {
+
+using csb::operator_command_t;
+
+std::string Capture(const std::string& command) {
+  std::string out;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    std::array<char, 512> buf;
+    while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+    pclose(pipe);
+  }
+  return out;
+}
+
+class TeleopInTmux : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::system("tmux -V > /dev/null 2>&1") != 0) GTEST_SKIP() << "tmux is not installed (tools/setup)";
+    ASSERT_TRUE(lcm_.good());
+    lcm_.subscribe(csb::channel::kOperatorCommand, &TeleopInTmux::OnCommand, this);
+    const std::string cmd = Tmux() + " new-session -d -s teleop -x 220 -y 8 '" + TELEOP_BINARY + " --lcm-url " +
+                            csb::channel::kDefaultLcmUrl + "'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    started_ = true;
+  }
+  void TearDown() override {
+    if (started_) std::system((Tmux() + " kill-server > /dev/null 2>&1").c_str());
+  }
+  std::string Tmux() const { return "tmux -L csb-teleop-" + std::to_string(getpid()); }
+  void Keys(const std::string& keys) { ASSERT_EQ(std::system((Tmux() + " send-keys -t teleop " + keys).c_str()), 0); }
+  std::string Pane() { return Capture(Tmux() + " capture-pane -p -t teleop"); }
+  bool SessionAlive() { return std::system((Tmux() + " has-session -t teleop > /dev/null 2>&1").c_str()) == 0; }
+
+  void OnCommand(const lcm::ReceiveBuffer*, const std::string&, const operator_command_t* c) {
+    last_ = *c;
+    ++commands_;
+  }
+  // Plays the stack's side (board state, heartbeats) for `seconds` while collecting the teleop's commands.
+  void Run(double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      csb::board_state_t board{};
+      board.utime = (utime_ += 10000);
+      board.theta = 0.7;
+      board.speed = 0.31;
+      lcm_.publish(csb::channel::kBoardState, &board);
+      for (const char* name : {"controller", "estimator", "sim_bridge"}) {
+        csb::process_status_t s{};
+        s.process = name;
+        s.state = std::string(name) == "controller" ? controller_state_ : csb::process_status_t::STATE_OK;
+        s.detail = std::string(name) == "controller" ? controller_detail_ : "ok";
+        lcm_.publish(std::string("STATUS_") + name, &s);
+      }
+      while (lcm_.handleTimeout(10) > 0) {
+      }
+    }
+  }
+
+  lcm::LCM lcm_{csb::channel::kDefaultLcmUrl};
+  bool started_ = false;
+  operator_command_t last_{};
+  int commands_ = 0;
+  int64_t utime_ = 1000000;
+  int8_t controller_state_ = csb::process_status_t::STATE_OK;
+  std::string controller_detail_ = "stand";
+};
+
+TEST_F(TeleopInTmux, KeysChangeThePublishedCommandAndTheStatusLineShowsTheStack) {
+  Run(0.6);
+  ASSERT_GT(commands_, 10) << "no commands at 50 Hz\n" << Pane();
+  EXPECT_EQ(last_.mode, operator_command_t::MODE_STAND);
+
+  Keys("3 Up Up Up Left");
+  Run(0.4);
+  EXPECT_EQ(last_.mode, operator_command_t::MODE_RIDE) << Pane();
+  EXPECT_NEAR(last_.desired_speed, 0.15, 1e-9);
+  EXPECT_NEAR(last_.desired_heading_rate, 0.05, 1e-9);
+  EXPECT_GT(last_.desired_heading, 0.7) << "turning left from the board's heading";
+  EXPECT_LT(last_.desired_heading, 0.7 + 0.05 * 0.5);
+  EXPECT_NEAR(static_cast<double>(last_.utime), static_cast<double>(utime_), 50000.0) << "the estimator's clock";
+  EXPECT_TRUE(last_.lean);
+
+  Keys("w d d l");
+  Run(0.3);
+  EXPECT_NEAR(last_.desired_speed, 0.2, 1e-9);
+  EXPECT_NEAR(last_.desired_heading_rate, -0.05, 1e-9);
+  EXPECT_FALSE(last_.lean);
+  std::string pane = Pane();
+  EXPECT_NE(pane.find("RIDE 0.20 m/s turn -0.05 rad/s lean off"), std::string::npos) << pane;
+  EXPECT_NE(pane.find("board 0.31 m/s heading 40.1 deg"), std::string::npos) << pane;
+  EXPECT_NE(pane.find("controller ok (stand)"), std::string::npos) << pane;
+  EXPECT_NE(pane.find("faults: none"), std::string::npos) << pane;
+
+  Keys("Space");
+  Run(0.3);
+  EXPECT_EQ(last_.desired_speed, 0.0);
+  EXPECT_EQ(last_.desired_heading_rate, 0.0);
+  Keys("1");
+  Run(0.3);
+  EXPECT_EQ(last_.mode, operator_command_t::MODE_DAMPING);
+
+  controller_state_ = csb::process_status_t::STATE_FAULT;
+  controller_detail_ = "tilt 31 deg";
+  Run(0.4);
+  pane = Pane();
+  EXPECT_NE(pane.find("faults: controller: tilt 31 deg"), std::string::npos) << pane;
+
+  Keys("2");
+  Run(0.3);
+  EXPECT_EQ(last_.mode, operator_command_t::MODE_STAND);
+  Keys("3 q");
+  Run(0.5);
+  EXPECT_EQ(last_.mode, operator_command_t::MODE_STAND) << "quitting stands the robot";
+  EXPECT_FALSE(SessionAlive()) << "q ends the program";
+}
+
+}  // namespace

@@ -1,0 +1,52 @@
+#include "launch_plan.h"
+
+#include <unistd.h>
+
+namespace csb::launch {
+
+std::optional<std::vector<ProcessSpec>> MakePlan(const LaunchOptions& o, const Layout& l, std::string* error) {
+  std::vector<ProcessSpec> plan;
+  plan.push_back({"lcm_logger", {l.lcm_logger, "-l", o.lcm_url, "-f", o.run_dir + "/run.lcmlog"}, false});
+  if (o.setup == "sim") {
+    const std::string scene = o.scene.empty() ? l.model_dir + "/scene_flat.xml" : o.scene;
+    plan.push_back({"sim_bridge",
+                    {l.sim_bridge, "--realtime", "--scene", scene, "--config", l.sim_config, "--duration",
+                     std::to_string(o.sim_duration_s), "--lcm-url", o.lcm_url}});
+  } else if (o.setup == "robot") {
+    std::vector<std::string> bridge = {l.hw_bridge, "--robot-address", o.robot_address, "--local-address",
+                                       o.local_address, "--config", l.hw_bridge_config, "--lcm-url", o.lcm_url};
+    if (o.no_board) {
+      bridge.push_back("--no-board");
+    } else {
+      bridge.insert(bridge.end(), {"--can-interface", o.can_interface});
+    }
+    plan.push_back({"hw_bridge", bridge});
+  } else {
+    *error = "unknown setup '" + o.setup + "': robot or sim";
+    return std::nullopt;
+  }
+  plan.push_back({"estimator", {l.estimator, "--config", l.estimator_config, "--urdf", l.urdf, "--lcm-url", o.lcm_url}});
+  // In simulation the robot stands at once; on the robot it waits in damping for the operator's switch.
+  plan.push_back({"controller",
+                  {l.controller, "--config", l.controller_config, "--mode", o.setup == "sim" ? "stand" : "damping",
+                   "--lcm-url", o.lcm_url}});
+  if (o.setup == "robot")
+    plan.push_back({"operator", {l.operator_radio, "--config", l.operator_config, "--lcm-url", o.lcm_url}});
+  return plan;
+}
+
+std::string MissingFiles(const std::vector<ProcessSpec>& plan, const Layout& layout) {
+  std::string missing;
+  for (const ProcessSpec& p : plan) {
+    if (access(p.argv[0].c_str(), X_OK) != 0) missing += "  binary " + p.argv[0] + " (" + p.name + ")\n";
+    for (size_t i = 1; i + 1 < p.argv.size(); ++i) {
+      const std::string& flag = p.argv[i];
+      if ((flag == "--config" || flag == "--scene" || flag == "--urdf") && access(p.argv[i + 1].c_str(), R_OK) != 0)
+        missing += "  " + flag.substr(2) + " " + p.argv[i + 1] + " (" + p.name + ")\n";
+    }
+  }
+  (void)layout;
+  return missing;
+}
+
+}  // namespace csb::launch

@@ -1,0 +1,145 @@
+// teleop: drive the stack from a terminal. Arrow keys or WASD change the speed and the turn, space stops, 1 / 2 / 3
+// select damping / stand / ride, l toggles lean, q (or Ctrl-C) stands the robot and quits. Publishes
+// operator_command_t at 50 Hz (the controller's own input, in simulation as on the robot) and shows a live status
+// line. Exit codes: 0 quit, 2 bad flags, 3 LCM.
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <csb/board_state_t.hpp>
+#include <csb/operator_command_t.hpp>
+#include <csb/process_status_t.hpp>
+
+#include "csb/channels.h"
+#include "csb/lcm_util/checked_subscription.h"
+#include "csb/monotonic_clock.h"
+#include "status_line.h"
+#include "teleop_keys.h"
+
+namespace {
+
+// Raw, unechoed keys while the program runs; the terminal as it was afterwards.
+class RawTerminal {
+ public:
+  RawTerminal() {
+    if (!isatty(STDIN_FILENO) || tcgetattr(STDIN_FILENO, &saved_) != 0) return;
+    termios raw = saved_;
+    raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO | ISIG);
+    raw.c_cc[VMIN] = 0;
+    raw.c_cc[VTIME] = 0;
+    active_ = tcsetattr(STDIN_FILENO, TCSANOW, &raw) == 0;
+  }
+  ~RawTerminal() {
+    if (active_) tcsetattr(STDIN_FILENO, TCSANOW, &saved_);
+  }
+
+ private:
+  termios saved_{};
+  bool active_ = false;
+};
+
+class Teleop {
+ public:
+  Teleop(lcm::LCM* lcm, csb::teleop::TeleopLimits limits) : lcm_(lcm), state_(limits) {
+    lcm_->subscribe(csb::channel::kBoardState, &Teleop::OnBoard, this);
+    lcm_->subscribe(std::string(csb::channel::kStatusPrefix) + ".*", &Teleop::OnStatus, this);
+  }
+
+  int Run() {
+    const int64_t period_us = 20000;  // 50 Hz
+    int64_t next_us = csb::MonotonicMicros(), next_line_us = next_us, last_us = next_us;
+    csb::teleop::KeyDecoder decoder;
+    bool running = true;
+    while (running) {
+      pollfd fds[2] = {{STDIN_FILENO, POLLIN, 0}, {lcm_->getFileno(), POLLIN, 0}};
+      const int64_t wait_us = next_us - csb::MonotonicMicros();
+      if (poll(fds, 2, wait_us > 0 ? static_cast<int>(wait_us / 1000) : 0) < 0) continue;
+      if (fds[0].revents & POLLIN) {
+        uint8_t bytes[64];
+        const ssize_t n = read(STDIN_FILENO, bytes, sizeof bytes);
+        if (n == 0) running = false;  // end of input: stand and leave
+        for (ssize_t i = 0; i < n && running; ++i) {
+          if (const auto key = decoder.Feed(bytes[i])) running = state_.Apply(*key);
+        }
+      }
+      if ((fds[1].revents & POLLIN) && lcm_->handleTimeout(0) < 0) return 3;
+      const int64_t now_us = csb::MonotonicMicros();
+      if (now_us >= next_us || !running) {
+        Publish(state_.Command(CommandTime(now_us), (now_us - last_us) * 1e-6, heading_));
+        last_us = now_us;
+        next_us += period_us;
+        if (next_us < now_us) next_us = now_us + period_us;
+      }
+      if (now_us >= next_line_us) {
+        std::printf("\r\033[K%s", status_.Line(state_, now_us).c_str());
+        std::fflush(stdout);
+        next_line_us = now_us + 100000;
+      }
+    }
+    csb::operator_command_t stand = state_.Command(CommandTime(csb::MonotonicMicros()), 0.0, heading_);
+    stand.mode = csb::operator_command_t::MODE_STAND;
+    Publish(stand);
+    std::printf("\r\033[Kteleop: stand sent, leaving\n");
+    return 0;
+  }
+
+ private:
+  void OnBoard(const lcm::ReceiveBuffer*, const std::string&, const csb::board_state_t* msg) {
+    heading_ = msg->theta;
+    board_utime_ = msg->utime;
+    board_arrival_us_ = csb::MonotonicMicros();
+    status_.OnBoard(*msg);
+  }
+  void OnStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    csb::process_status_t status;
+    if (!csb::CheckedDecode(rbuf->data, static_cast<int>(rbuf->data_size), &status)) return;  // malformed: ignored
+    status_.OnStatus(status, csb::MonotonicMicros());
+  }
+  // The estimator's clock, which the controller judges a command by: its newest sample moved on since it came.
+  int64_t CommandTime(int64_t now_us) const {
+    return board_utime_ < 0 ? now_us : board_utime_ + (now_us - board_arrival_us_);
+  }
+  void Publish(const csb::operator_command_t& command) { lcm_->publish(csb::channel::kOperatorCommand, &command); }
+
+  lcm::LCM* lcm_;
+  csb::teleop::TeleopState state_;
+  csb::teleop::StatusBoard status_;
+  std::optional<double> heading_;
+  int64_t board_utime_ = -1, board_arrival_us_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string lcm_url = csb::channel::kDefaultLcmUrl;
+  csb::teleop::TeleopLimits limits;
+  CLI::App app{"teleop: ride from the keyboard (arrows/WASD, space stop, 1 damping, 2 stand, 3 ride, l lean, q quit)"};
+  app.add_option("--lcm-url", lcm_url, "LCM URL")->capture_default_str();
+  app.add_option("--max-speed", limits.max_speed, "m/s")->capture_default_str()->check(CLI::Range(0.0, 1.5));
+  app.add_option("--speed-step", limits.speed_step, "m/s per key press")->capture_default_str()
+      ->check(CLI::Range(0.01, 0.5));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  lcm::LCM lcm(lcm_url);
+  if (!lcm.good()) {
+    std::fprintf(stderr, "teleop: cannot open LCM at '%s'\n", lcm_url.c_str());
+    return 3;
+  }
+  std::printf("teleop: arrows/WASD speed and turn, space stop, 1 damping, 2 stand, 3 ride, l lean, q quit\n");
+  RawTerminal terminal;
+  Teleop teleop(&lcm, limits);
+  return teleop.Run();
+}
