@@ -39,8 +39,8 @@ void HwBridge::HandleRobotDatagram(int64_t now) {
     return;
   }
   if (Publish(lcm_, csb::channel::kRobotOutput, cycle_.EncodeRobotOutput()) != 0) ++counters_.lcm_errors;
-  published_seq_ = cycle_.latest_sample_seq();
-  published_us_ = MonotonicMicros();
+  const int64_t seq = cycle_.latest_sample_seq();
+  published_[static_cast<size_t>(seq) % kTimedSamples] = {seq, MonotonicMicros(), false};
   ++counters_.robot_outputs;
 }
 
@@ -52,9 +52,12 @@ void HwBridge::HandleBoardFrames(int64_t now) {
 
 void HwBridge::OnCommand(const lcm::ReceiveBuffer*, const std::string&, const csb::motor_command_t* command) {
   const int64_t arrival = MonotonicMicros();
-  if (command->sample_seq == published_seq_ && timed_seq_ != published_seq_) {
-    timed_seq_ = published_seq_;
-    latency_.Record(published_us_, arrival);
+  if (command->sample_seq >= 0) {  // the first command naming a recent sample times that sample's answer
+    Published& p = published_[static_cast<size_t>(command->sample_seq) % kTimedSamples];
+    if (p.seq == command->sample_seq && !p.answered) {
+      p.answered = true;
+      latency_.Record(p.at_us, arrival);
+    }
   }
   const bool for_newest = command->sample_seq == cycle_.latest_sample_seq();
   if (cycle_.OnCommand(*command, now_)) {
@@ -104,14 +107,16 @@ void HwBridge::PollOnce() {
   pollfd fds[3] = {{udp_.fd(), POLLIN, 0}, {lcm_->getFileno(), POLLIN, 0}, {can_ ? can_->fd() : -1, POLLIN, 0}};
   const int64_t wait_us = std::max<int64_t>(0, next_send_ - now_);
   const timespec timeout{static_cast<time_t>(wait_us / 1000000), static_cast<long>((wait_us % 1000000) * 1000)};
-  if (ppoll(fds, can_ ? 3 : 2, &timeout, nullptr) <= 0) return;  // timeout, or a signal: the caller loops
-
+  const int ready = ppoll(fds, can_ ? 3 : 2, &timeout, nullptr);  // 0: timeout; < 0: a signal, the caller loops
   now_ = MonotonicMicros();
-  if (fds[0].revents & POLLIN) HandleRobotDatagram(now_);
-  if (fds[1].revents & POLLIN) {
-    if (lcm_->handleTimeout(0) < 0) ++counters_.lcm_errors;
+  if (ready > 0) {
+    if (fds[0].revents & POLLIN) HandleRobotDatagram(now_);
+    if (fds[1].revents & POLLIN) {
+      if (lcm_->handleTimeout(0) < 0) ++counters_.lcm_errors;
+    }
+    if (can_ && (fds[2].revents & POLLIN)) HandleBoardFrames(now_);
   }
-  if (can_ && (fds[2].revents & POLLIN)) HandleBoardFrames(now_);
+  // Also when nothing comes in: a silent robot must still show in the heartbeat.
   if (now_ >= next_status_) {
     PublishStatus(now_);
     next_status_ = now_ + timing_.status_period_us;

@@ -153,20 +153,6 @@ TEST_F(HwBridgeProcess, PacketsBecomeMessagesCommandsAreClampedAndSilenceDampsWi
   EXPECT_GE(controller_.outputs, 90);  // one per state sent, less the few still in flight
   EXPECT_EQ(controller_.bad_outputs, 0);
   EXPECT_EQ(controller_.seq_gaps, 0);
-  PumpLcm(150);  // a status after the commands
-  // Every commanded sample's answer is timed; on loopback it takes well under a robot cycle.
-  EXPECT_GE(controller_.status["answer_latency_count"], 90);
-  EXPECT_GT(controller_.status["answer_latency_p50_us"], 0);
-  EXPECT_LE(controller_.status["answer_latency_p50_us"], controller_.status["answer_latency_p90_us"]);
-  EXPECT_LE(controller_.status["answer_latency_p90_us"], controller_.status["answer_latency_p99_us"]);
-  EXPECT_LE(controller_.status["answer_latency_p99_us"], controller_.status["answer_latency_max_us"]);
-  EXPECT_LT(controller_.status["answer_latency_p50_us"], 500);
-  std::printf("answer latency over %lld samples: p50 %lld, p90 %lld, p99 %lld, max %lld us\n",
-              static_cast<long long>(controller_.status["answer_latency_count"]),
-              static_cast<long long>(controller_.status["answer_latency_p50_us"]),
-              static_cast<long long>(controller_.status["answer_latency_p90_us"]),
-              static_cast<long long>(controller_.status["answer_latency_p99_us"]),
-              static_cast<long long>(controller_.status["answer_latency_max_us"]));
 
   controller_.commanding = false;
   // Datagrams after the last command: held command first, damping by 30 packets (15 ms at 2 kHz).
@@ -184,11 +170,30 @@ TEST_F(HwBridgeProcess, PacketsBecomeMessagesCommandsAreClampedAndSilenceDampsWi
               controller_.outputs);
   // Round trip measured by the robot's side of the header: each command answers our previous state.
   EXPECT_LE(peer_.header().stats().last_delay, 2);
+  // A status after the commands (10 Hz): up to a second of heartbeats until one has timed answers.
+  for (int i = 0; i < 20 && controller_.status["answer_latency_count"] <= 0; ++i) PumpLcm(50);
+  // The commanded samples' answers are timed (the 10 Hz status may lag the last ones). This stand-in controller
+  // answers a sample when the test next pumps LCM, after it has sent the following state: a robot cycle later.
+  EXPECT_GE(controller_.status["answer_latency_count"], 50);
+  EXPECT_GT(controller_.status["answer_latency_p50_us"], 0);
+  EXPECT_LE(controller_.status["answer_latency_p50_us"], controller_.status["answer_latency_p90_us"]);
+  EXPECT_LE(controller_.status["answer_latency_p90_us"], controller_.status["answer_latency_p99_us"]);
+  EXPECT_LE(controller_.status["answer_latency_p99_us"], controller_.status["answer_latency_max_us"]);
+  EXPECT_LT(controller_.status["answer_latency_p50_us"], 2000);
+  std::printf("answer latency over %lld samples: p50 %lld, p90 %lld, p99 %lld, max %lld us\n",
+              static_cast<long long>(controller_.status["answer_latency_count"]),
+              static_cast<long long>(controller_.status["answer_latency_p50_us"]),
+              static_cast<long long>(controller_.status["answer_latency_p90_us"]),
+              static_cast<long long>(controller_.status["answer_latency_p99_us"]),
+              static_cast<long long>(controller_.status["answer_latency_max_us"]));
 }
 
 TEST_F(HwBridgeProcess, BadDatagramsAreDroppedAndCountedInTheStatus) {
   CassieUserIn command;
   ASSERT_TRUE(Cycle(&command));
+  // The first sample published before the NaN one could supersede it in the bridge's drain.
+  for (int i = 0; i < 100 && controller_.outputs < 1; ++i) PumpLcm(10);
+  ASSERT_EQ(controller_.outputs, 1);
   const std::vector<uint8_t> short_datagram(100, 0xAB), long_datagram(700, 0xCD);
   peer_.SendRaw(short_datagram.data(), short_datagram.size());
   peer_.SendRaw(long_datagram.data(), long_datagram.size());

@@ -58,11 +58,11 @@ TEST_F(SafetySupervisorTest, WithoutACommandItDamps) {
   ExpectSupervisorDamping(0.5);
 }
 
-TEST_F(SafetySupervisorTest, CommandsAreClampedToTheConfiguredJointLimits) {
+TEST_F(SafetySupervisorTest, CommandsAreClampedToTheDrivesLimits) {
   supervisor_.OnRobotOutput(Sample(0));
   supervisor_.OnCommand(Command(100, 450), 100);
   EXPECT_EQ(Step(100), SupervisorMode::kCommand);
-  const Torque expected = {90, 60, 90, 200, 40, 90, 60, 90, 200, 40};
+  const Torque expected = {112.5, 112.5, 195.2, 195.2, 45, 112.5, 112.5, 195.2, 195.2, 45};  // csb/cassie_joints.h
   for (int m = 0; m < kNumMotors; ++m) EXPECT_NEAR(torque_[m], expected[m], 1e-12) << kMotorNames[m];
   EXPECT_EQ(supervisor_.counters().clamped_torques, 10u);
   supervisor_.OnCommand(Command(200, -35), 200);
@@ -115,8 +115,8 @@ TEST_F(SafetySupervisorTest, VelocityTripNeedsNConsecutiveSamplesAndLatches) {
   EXPECT_EQ(Step(1), SupervisorMode::kCommand);
   supervisor_.OnRobotOutput(Sample(fast));
   EXPECT_EQ(Step(2), SupervisorMode::kVelocityTrip);
-  ExpectSupervisorDamping(fast);  // 8 N m s/rad x 13 rad/s exceeds the hip limits: clamped there
-  EXPECT_NEAR(torque_[kLeftHipRollMotor], -90, 1e-12);
+  ExpectSupervisorDamping(fast);  // 8 N m s/rad x 13 rad/s, inside the hip roll drive's 112.5 N m
+  EXPECT_NEAR(torque_[kLeftHipRollMotor], -104, 1e-12);
   supervisor_.OnRobotOutput(Sample(0.0));
   supervisor_.OnCommand(Command(3, 20), 3);
   EXPECT_EQ(Step(3), SupervisorMode::kVelocityTrip);  // latched

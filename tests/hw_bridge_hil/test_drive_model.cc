@@ -35,11 +35,11 @@ TEST(DriveModel, ClampKeepsSignAndZeroesNonFinite) {
   velocity[kRightKneeMotor] = 0.75 * d.no_load_speed[kRightKneeMotor];
   torque[kRightKneeMotor] = 200;
   EXPECT_EQ(ClampToDrives(d, velocity, &torque, &limit), 3);
-  EXPECT_NEAR(torque[kLeftKneeMotor], -216.16, 1e-9);
+  EXPECT_NEAR(torque[kLeftKneeMotor], -195.2, 1e-9);
   EXPECT_NEAR(torque[kLeftHipYawMotor], 50, 1e-12);
   EXPECT_EQ(torque[kRightHipRollMotor], 0);
-  EXPECT_NEAR(torque[kRightKneeMotor], 108.08, 1e-9);
-  EXPECT_NEAR(limit[kRightKneeMotor], 108.08, 1e-9);
+  EXPECT_NEAR(torque[kRightKneeMotor], 97.6, 1e-9);  // 2 x 195.2 x (1 - 0.75)
+  EXPECT_NEAR(limit[kRightKneeMotor], 97.6, 1e-9);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ target_link_libraries(test_teleop PRIVATE csb_teleop GTest::gtest_main)
 gtest_discover_tests(test_teleop TEST_PREFIX "operator." DISCOVERY_TIMEOUT 30)
 
 add_executable(test_teleop_tmux test_teleop_tmux.cc)
-target_link_libraries(test_teleop_tmux PRIVATE csb_common csb_lcmtypes lcm::lcm GTest::gtest_main)
+target_link_libraries(test_teleop_tmux PRIVATE csb_common csb_lcmtypes lcm::lcm GTest::gtest_main Threads::Threads)
 target_compile_definitions(test_teleop_tmux PRIVATE TELEOP_BINARY="$<TARGET_FILE:teleop>")
 add_dependencies(test_teleop_tmux teleop)
 set_target_properties(test_teleop_tmux PROPERTIES CROSSCOMPILING_EMULATOR ${CSB_NETNS})

@@ -66,9 +66,9 @@ TEST_F(OperatorProcess, TheRadioDrivesTheCommandsAndLosingItStands) {
   csb::process::ChildProcess op({OPERATOR_BINARY, "--lcm-url", csb::channel::kDefaultLcmUrl});
   ASSERT_TRUE(op.started());
   output_.utime = 5000000;
-  Stream(0.5);
+  for (int i = 0; i < 30 && commands_ <= 10; ++i) Stream(0.1);  // the process starts (slowly on a loaded machine)
   ASSERT_GT(commands_, 10) << "no commands at 50 Hz";
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_STAND) << "switch centred";
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_STAND) << "switch centred";
   EXPECT_NEAR(static_cast<double>(last_.utime), static_cast<double>(output_.utime), 30000.0)
       << "stamped with the robot's clock";
 
@@ -76,7 +76,7 @@ TEST_F(OperatorProcess, TheRadioDrivesTheCommandsAndLosingItStands) {
   output_.radio_channel[0] = 1.0;  // full stick
   output_.radio_channel[4] = 1.0;  // knob up
   Stream(1.0);
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_RIDE);
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_RIDE);
   EXPECT_NEAR(last_.desired_heading, 1.5, 1e-9) << "rides on from the board's heading";
   EXPECT_GT(last_.desired_speed, 0.15);
   EXPECT_LT(last_.desired_speed, 0.3) << "about 1 s of ramp at 0.25 m/s^2";
@@ -84,16 +84,16 @@ TEST_F(OperatorProcess, TheRadioDrivesTheCommandsAndLosingItStands) {
 
   output_.radio_signal_good = false;
   Stream(0.3);
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_STAND);
   EXPECT_EQ(last_.desired_speed, 0.0);
   EXPECT_EQ(detail_, "radio signal lost");
 
   output_.radio_signal_good = true;
   output_.radio_channel[6] = -1.0;  // damping
   Stream(0.3);
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_DAMPING);
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_DAMPING);
   Stream(0.4, /*robot=*/false);  // hw_bridge gone: stand after 0.1 s
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_STAND);
   EXPECT_EQ(detail_, "no robot output");
 
   const int before = commands_;
@@ -101,7 +101,7 @@ TEST_F(OperatorProcess, TheRadioDrivesTheCommandsAndLosingItStands) {
   EXPECT_EQ(op.Wait(5.0), 0);
   Stream(0.1, false);
   EXPECT_GE(commands_, before) << "a last stand on the way out";
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_STAND);
 }
 
 TEST(OperatorFlags, ABadConfigExitsWith2) {

@@ -42,41 +42,41 @@ class RadioMapTest : public ::testing::Test {
 
 TEST_F(RadioMapTest, TheThreePositionSwitchSelectsDampingStandAndRide) {
   Set(config_.channels.mode, -1.0);
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_DAMPING);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_DAMPING);
   Set(config_.channels.mode, -0.6);
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_DAMPING);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_DAMPING);
   Set(config_.channels.mode, -0.4);
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_STAND);
   Set(config_.channels.mode, 0.0);
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_STAND);
   Set(config_.channels.mode, 0.4);
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_STAND);
   Set(config_.channels.mode, 1.0);
   const operator_command_t ride = Update();
-  EXPECT_EQ(ride.mode, operator_command_t::MODE_RIDE);
+  EXPECT_EQ(ride.mode, +operator_command_t::MODE_RIDE);
   EXPECT_TRUE(ride.speed_loop);
   EXPECT_TRUE(ride.heading_loop);
   EXPECT_FALSE(ride.lateral_loop);
   EXPECT_EQ(ride.utime, kUtime);
   Set(config_.channels.mode, 0.0);
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_STAND);
 }
 
 TEST_F(RadioMapTest, RideNeedsTheSwitchSeenOutOfRideFirst) {
   Set(config_.channels.mode, 1.0);  // the switch already at ride when the operator starts
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_STAND);
   EXPECT_EQ(map_.fault(), RadioFault::kRideNotArmed);
   EXPECT_EQ(map_.counters().refused_rides, 1u);
-  EXPECT_EQ(StartRiding().mode, operator_command_t::MODE_RIDE);
+  EXPECT_EQ(StartRiding().mode, +operator_command_t::MODE_RIDE);
   EXPECT_EQ(map_.fault(), RadioFault::kNone);
 }
 
 TEST_F(RadioMapTest, RideNeedsABoardHeading) {
   heading_.reset();
-  EXPECT_EQ(StartRiding().mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(StartRiding().mode, +operator_command_t::MODE_STAND);
   EXPECT_EQ(map_.fault(), RadioFault::kNoBoardHeading);
   heading_ = 0.3;
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_RIDE);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_RIDE);
 }
 
 TEST_F(RadioMapTest, TheSpeedStickRampsToItsLimitAndTheKnobSetsTheLimit) {
@@ -147,33 +147,33 @@ TEST_F(RadioMapTest, LosingTheRadioStopsAndStandsAndRidingNeedsTheSwitchAgain) {
   ASSERT_GT(map_.desired_speed(), 0.4);
   reading_.signal_good = false;
   const operator_command_t lost = Update();
-  EXPECT_EQ(lost.mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(lost.mode, +operator_command_t::MODE_STAND);
   EXPECT_EQ(lost.desired_speed, 0.0);
   EXPECT_EQ(map_.fault(), RadioFault::kSignalLost);
   Update();
   EXPECT_EQ(map_.counters().signal_losses, 1u) << "one loss, however long it lasts";
   reading_.signal_good = true;  // back, with the switch still at ride
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_STAND);
   EXPECT_EQ(map_.fault(), RadioFault::kRideNotArmed);
   const operator_command_t again = StartRiding();
-  EXPECT_EQ(again.mode, operator_command_t::MODE_RIDE);
+  EXPECT_EQ(again.mode, +operator_command_t::MODE_RIDE);
   EXPECT_LT(again.desired_speed, 0.01) << "the speed ramps from rest again";
 }
 
 TEST_F(RadioMapTest, ASilentRobotOrANonFiniteChannelStands) {
   StartRiding();
-  EXPECT_EQ(map_.Update(nullptr, heading_, 0.02, kUtime).mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(map_.Update(nullptr, heading_, 0.02, kUtime).mode, +operator_command_t::MODE_STAND);
   EXPECT_EQ(map_.fault(), RadioFault::kRobotSilent);
   EXPECT_EQ(map_.counters().robot_silences, 1u);
   StartRiding();
   Set(config_.channels.speed, std::nan(""));
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_STAND);
   EXPECT_EQ(map_.fault(), RadioFault::kNonFiniteChannel);
   EXPECT_EQ(map_.counters().non_finite_readings, 1u);
   Set(config_.channels.speed, 0.0);
   Set(config_.channels.mode, -1.0);  // a NaN anywhere, even an unused channel, distrusts the whole reading
   Set(12, INFINITY);
-  EXPECT_EQ(Update().mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(Update().mode, +operator_command_t::MODE_STAND);
 }
 
 TEST_F(RadioMapTest, AStalledUpdateDoesNotJumpTheSpeedOrHeading) {

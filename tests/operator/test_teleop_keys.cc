@@ -52,13 +52,13 @@ TEST(TeleopKeys, KeysStepSpeedAndTurnWithinTheirLimits) {
 
 TEST(TeleopKeys, ARideStartsFromTheBoardHeadingAndTurnsIt) {
   TeleopState t;
-  EXPECT_EQ(t.Command(1, 0.02, 0.7).mode, operator_command_t::MODE_STAND) << "stands until told";
+  EXPECT_EQ(t.Command(1, 0.02, 0.7).mode, +operator_command_t::MODE_STAND) << "stands until told";
   t.Apply(Key::kRide);
-  EXPECT_EQ(t.Command(1, 0.02, std::nullopt).mode, operator_command_t::MODE_STAND) << "no board heading yet";
+  EXPECT_EQ(t.Command(1, 0.02, std::nullopt).mode, +operator_command_t::MODE_STAND) << "no board heading yet";
   t.Apply(Key::kFaster);
   t.Apply(Key::kLeft);
   operator_command_t c = t.Command(7, 0.0, 0.7);
-  EXPECT_EQ(c.mode, operator_command_t::MODE_RIDE);
+  EXPECT_EQ(c.mode, +operator_command_t::MODE_RIDE);
   EXPECT_EQ(c.utime, 7);
   EXPECT_EQ(c.desired_heading, 0.7);
   EXPECT_EQ(c.desired_speed, 0.05);
@@ -68,7 +68,7 @@ TEST(TeleopKeys, ARideStartsFromTheBoardHeadingAndTurnsIt) {
   t.Apply(Key::kLean);
   EXPECT_FALSE(t.Command(9, 0.02, 0.9).lean);
   EXPECT_FALSE(t.Apply(Key::kQuit));
-  EXPECT_EQ(t.Command(10, 0.02, 0.9).mode, operator_command_t::MODE_STAND) << "quitting stands";
+  EXPECT_EQ(t.Command(10, 0.02, 0.9).mode, +operator_command_t::MODE_STAND) << "quitting stands";
 }
 
 TEST(TeleopStatusLine, ShowsTheCommandTheBoardEachProcessAndItsFaults) {

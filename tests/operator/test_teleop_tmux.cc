@@ -9,7 +9,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <atomic>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include <csb/board_state_t.hpp>
 #include <csb/operator_command_t.hpp>
@@ -41,9 +44,44 @@ class TeleopInTmux : public ::testing::Test {
                             csb::channel::kDefaultLcmUrl + "'";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     started_ = true;
+    stack_ = std::thread([this] { PlayStack(); });
   }
   void TearDown() override {
+    stop_ = true;
+    if (stack_.joinable()) stack_.join();
     if (started_) std::system((Tmux() + " kill-server > /dev/null 2>&1").c_str());
+  }
+  // The stack's side (board state, heartbeats) at 100 Hz from a thread of its own, so that the slow tmux calls of
+  // a loaded machine never make the processes look silent.
+  void PlayStack() {
+    lcm::LCM lcm(csb::channel::kDefaultLcmUrl);
+    int64_t utime = 1000000;
+    while (!stop_) {
+      csb::board_state_t board{};
+      board.utime = (utime += 10000);
+      board.theta = 0.7;
+      board.speed = 0.31;
+      lcm.publish(csb::channel::kBoardState, &board);
+      utime_ = utime;
+      for (const char* name : {"controller", "estimator", "sim_bridge"}) {
+        csb::process_status_t s{};
+        s.process = name;
+        s.state = csb::process_status_t::STATE_OK;
+        s.detail = "ok";
+        if (std::string(name) == "controller") {
+          std::lock_guard<std::mutex> lock(mutex_);
+          s.state = controller_state_;
+          s.detail = controller_detail_;
+        }
+        lcm.publish(std::string("STATUS_") + name, &s);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  void SetController(int8_t state, const std::string& detail) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    controller_state_ = state;
+    controller_detail_ = detail;
   }
   std::string Tmux() const { return "tmux -L csb-teleop-" + std::to_string(getpid()); }
   void Keys(const std::string& keys) { ASSERT_EQ(std::system((Tmux() + " send-keys -t teleop " + keys).c_str()), 0); }
@@ -54,49 +92,37 @@ class TeleopInTmux : public ::testing::Test {
     last_ = *c;
     ++commands_;
   }
-  // Plays the stack's side (board state, heartbeats) for `seconds` while collecting the teleop's commands.
+  // Collects the teleop's commands for `seconds`.
   void Run(double seconds) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < end) {
-      csb::board_state_t board{};
-      board.utime = (utime_ += 10000);
-      board.theta = 0.7;
-      board.speed = 0.31;
-      lcm_.publish(csb::channel::kBoardState, &board);
-      for (const char* name : {"controller", "estimator", "sim_bridge"}) {
-        csb::process_status_t s{};
-        s.process = name;
-        s.state = std::string(name) == "controller" ? controller_state_ : csb::process_status_t::STATE_OK;
-        s.detail = std::string(name) == "controller" ? controller_detail_ : "ok";
-        lcm_.publish(std::string("STATUS_") + name, &s);
-      }
-      while (lcm_.handleTimeout(10) > 0) {
-      }
-    }
+    while (std::chrono::steady_clock::now() < end) lcm_.handleTimeout(10);
   }
 
   lcm::LCM lcm_{csb::channel::kDefaultLcmUrl};
   bool started_ = false;
   operator_command_t last_{};
   int commands_ = 0;
-  int64_t utime_ = 1000000;
+  std::atomic<int64_t> utime_{1000000};
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
   int8_t controller_state_ = csb::process_status_t::STATE_OK;
   std::string controller_detail_ = "stand";
+  std::thread stack_;
 };
 
 TEST_F(TeleopInTmux, KeysChangeThePublishedCommandAndTheStatusLineShowsTheStack) {
-  Run(0.6);
+  for (int i = 0; i < 30 && commands_ <= 10; ++i) Run(0.1);  // tmux and the teleop start (slowly on a loaded machine)
   ASSERT_GT(commands_, 10) << "no commands at 50 Hz\n" << Pane();
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_STAND);
 
   Keys("3 Up Up Up Left");
   Run(0.4);
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_RIDE) << Pane();
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_RIDE) << Pane();
   EXPECT_NEAR(last_.desired_speed, 0.15, 1e-9);
   EXPECT_NEAR(last_.desired_heading_rate, 0.05, 1e-9);
   EXPECT_GT(last_.desired_heading, 0.7) << "turning left from the board's heading";
   EXPECT_LT(last_.desired_heading, 0.7 + 0.05 * 0.5);
-  EXPECT_NEAR(static_cast<double>(last_.utime), static_cast<double>(utime_), 50000.0) << "the estimator's clock";
+  EXPECT_NEAR(static_cast<double>(last_.utime), static_cast<double>(utime_.load()), 50000.0) << "the estimator's clock";
   EXPECT_TRUE(last_.lean);
 
   Keys("w d d l");
@@ -116,20 +142,19 @@ TEST_F(TeleopInTmux, KeysChangeThePublishedCommandAndTheStatusLineShowsTheStack)
   EXPECT_EQ(last_.desired_heading_rate, 0.0);
   Keys("1");
   Run(0.3);
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_DAMPING);
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_DAMPING);
 
-  controller_state_ = csb::process_status_t::STATE_FAULT;
-  controller_detail_ = "tilt 31 deg";
+  SetController(csb::process_status_t::STATE_FAULT, "tilt 31 deg");
   Run(0.4);
   pane = Pane();
   EXPECT_NE(pane.find("faults: controller: tilt 31 deg"), std::string::npos) << pane;
 
   Keys("2");
   Run(0.3);
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_STAND);
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_STAND);
   Keys("3 q");
   Run(0.5);
-  EXPECT_EQ(last_.mode, operator_command_t::MODE_STAND) << "quitting stands the robot";
+  EXPECT_EQ(last_.mode, +operator_command_t::MODE_STAND) << "quitting stands the robot";
   EXPECT_FALSE(SessionAlive()) << "q ends the program";
 }
 

@@ -86,13 +86,10 @@ int OperatorNode::Run(const volatile std::sig_atomic_t* stop) {
       if (next_us < now_us) next_us = now_us + period_us;  // after a stall: no burst
     }
     const int wait_ms = static_cast<int>(std::clamp<int64_t>((next_us - MonotonicMicros()) / 1000, 0, 100));
-    if (lcm_->handleTimeout(wait_ms) < 0) return 3;
+    if (lcm_->handleTimeout(wait_ms) < 0 && !*stop) return 3;  // a signal interrupts the wait: not an LCM error
   }
   // Leaving: the robot is told to stand (the controller would stand anyway once the commands stop).
-  operator_command_t stand{};
-  stand.utime = CommandTime(MonotonicMicros());
-  stand.mode = operator_command_t::MODE_STAND;
-  stand.num_path_points = 0;
+  const operator_command_t stand = StandCommand(CommandTime(MonotonicMicros()));
   lcm_->publish(channel::kOperatorCommand, &stand);
   status_.MaybePublish(MonotonicMicros(), 0, true);
   return 0;

@@ -54,14 +54,18 @@ RadioFault RadioMap::Check(const RadioReading* reading) {
   return link;
 }
 
-operator_command_t RadioMap::Stand(int64_t utime) {
-  riding_ = false;
-  speed_ = 0.0;
+operator_command_t StandCommand(int64_t utime) {
   operator_command_t c{};
   c.utime = utime;
   c.mode = operator_command_t::MODE_STAND;
   c.num_path_points = 0;
   return c;
+}
+
+operator_command_t RadioMap::Stand(int64_t utime) {
+  riding_ = false;
+  speed_ = 0.0;
+  return StandCommand(utime);
 }
 
 operator_command_t RadioMap::Update(const RadioReading* reading, std::optional<double> board_heading, double dt,

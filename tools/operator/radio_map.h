@@ -26,6 +26,9 @@ struct RadioReading {
 
 enum class SwitchMode { kDamping, kStand, kRide };
 
+// A stand command at utime: zero speed, every loop off, no path.
+operator_command_t StandCommand(int64_t utime);
+
 // Why the map is not obeying the switches (kNone when it is).
 enum class RadioFault { kNone, kSignalLost, kNonFiniteChannel, kRobotSilent, kRideNotArmed, kNoBoardHeading };
 const char* RadioFaultName(RadioFault fault);

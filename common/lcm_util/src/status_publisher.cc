@@ -23,7 +23,7 @@ int StatusPublisher::AddCounter(const std::string& name) {
 }
 
 void StatusPublisher::SetState(int8_t state, const char* detail) {
-  if (state == status_.state) return;
+  if (state == status_.state && status_.detail == detail) return;  // compared without allocating
   status_.state = state;
   status_.detail = detail;
 }

@@ -91,9 +91,14 @@ class HwBridge {
   int64_t next_send_ = 0;
   int64_t next_status_ = 0;
   int64_t last_robot_packet_ = -1;
-  int64_t published_seq_ = -1;       // newest sample published as robot_output_t, and when
-  int64_t published_us_ = 0;
-  int64_t timed_seq_ = -1;           // newest sample whose answer latency is recorded
+  // When each of the newest samples was published, for the answer latency of late answers too.
+  struct Published {
+    int64_t seq = -1;
+    int64_t at_us = 0;
+    bool answered = false;
+  };
+  static constexpr size_t kTimedSamples = 64;  // 32 ms of samples: an older answer is not timed
+  std::array<Published, kTimedSamples> published_{};
 
   // Preallocated so that a cycle does not touch the heap.
   std::array<uint8_t, kRobotDatagramSize> robot_datagram_{};

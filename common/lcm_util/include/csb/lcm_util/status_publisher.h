@@ -24,7 +24,7 @@ class StatusPublisher {
   void Set(int counter, int64_t value) { status_.counter_value[counter] = value; }
   int64_t Value(int counter) const { return status_.counter_value[counter]; }
 
-  // The detail string is only copied when the state changes, so the steady state does not allocate.
+  // The detail string is only copied when it or the state changes, so the steady state does not allocate.
   void SetState(int8_t state, const char* detail);
   int8_t state() const { return status_.state; }
 
