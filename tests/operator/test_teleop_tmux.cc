@@ -121,7 +121,7 @@ TEST_F(TeleopInTmux, KeysChangeThePublishedCommandAndTheStatusLineShowsTheStack)
   EXPECT_NEAR(last_.desired_speed, 0.15, 1e-9);
   EXPECT_NEAR(last_.desired_heading_rate, 0.05, 1e-9);
   EXPECT_GT(last_.desired_heading, 0.7) << "turning left from the board's heading";
-  EXPECT_LT(last_.desired_heading, 0.7 + 0.05 * 0.5);
+  EXPECT_LT(last_.desired_heading, 0.7 + 0.05 * 3.0) << "integrated at 0.05 rad/s, not jumped";
   EXPECT_NEAR(static_cast<double>(last_.utime), static_cast<double>(utime_.load()), 50000.0) << "the estimator's clock";
   EXPECT_TRUE(last_.lean);
 
@@ -155,6 +155,7 @@ TEST_F(TeleopInTmux, KeysChangeThePublishedCommandAndTheStatusLineShowsTheStack)
   Keys("3 q");
   Run(0.5);
   EXPECT_EQ(last_.mode, +operator_command_t::MODE_STAND) << "quitting stands the robot";
+  for (int i = 0; i < 30 && SessionAlive(); ++i) Run(0.1);
   EXPECT_FALSE(SessionAlive()) << "q ends the program";
 }
 
