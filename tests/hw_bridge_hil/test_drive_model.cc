@@ -9,9 +9,10 @@ namespace {
 
 TEST(DriveModel, CassieLimitsAtRestAndNoLoadSpeeds) {
   const DriveLimits d = CassieDriveLimits();
-  EXPECT_NEAR(d.torque_limit[kLeftHipRollMotor], 140.63, 1e-9);
-  EXPECT_NEAR(d.torque_limit[kRightKneeMotor], 216.16, 1e-9);
-  EXPECT_NEAR(d.torque_limit[kRightFootMotor], 45.14, 1e-9);
+  // The stack's one set of drive limits: 4.5, 12.2, 0.9 N m motor side through the gears 25, 16, 50.
+  EXPECT_NEAR(d.torque_limit[kLeftHipRollMotor], 4.5 * 25, 1e-9);
+  EXPECT_NEAR(d.torque_limit[kRightKneeMotor], 12.2 * 16, 1e-9);
+  EXPECT_NEAR(d.torque_limit[kRightFootMotor], 0.9 * 50, 1e-9);
   EXPECT_NEAR(d.no_load_speed[kLeftHipPitchMotor], 1300 * 2 * M_PI / 60 / 16, 1e-9);  // 8.51 rad/s
   EXPECT_NEAR(d.no_load_speed[kLeftFootMotor], 5500 * 2 * M_PI / 60 / 50, 1e-9);
 }
@@ -34,11 +35,11 @@ TEST(DriveModel, ClampKeepsSignAndZeroesNonFinite) {
   velocity[kRightKneeMotor] = 0.75 * d.no_load_speed[kRightKneeMotor];
   torque[kRightKneeMotor] = 200;
   EXPECT_EQ(ClampToDrives(d, velocity, &torque, &limit), 3);
-  EXPECT_NEAR(torque[kLeftKneeMotor], -216.16, 1e-9);
+  EXPECT_NEAR(torque[kLeftKneeMotor], -195.2, 1e-9);
   EXPECT_NEAR(torque[kLeftHipYawMotor], 50, 1e-12);
   EXPECT_EQ(torque[kRightHipRollMotor], 0);
-  EXPECT_NEAR(torque[kRightKneeMotor], 108.08, 1e-9);
-  EXPECT_NEAR(limit[kRightKneeMotor], 108.08, 1e-9);
+  EXPECT_NEAR(torque[kRightKneeMotor], 97.6, 1e-9);  // 2 x 195.2 x (1 - 0.75)
+  EXPECT_NEAR(limit[kRightKneeMotor], 97.6, 1e-9);
 }
 
 }  // namespace
