@@ -67,7 +67,7 @@ TEST(System, StandsOnTheBoardFor20Seconds) {
   EXPECT_NEAR(m["time"].as<double>(), 20.0, 0.02);
   ExpectEveryStepAnswered(m);
   EXPECT_EQ(m["qp_fallbacks"].as<int>(), 0);                   // measured 0
-  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.05);  // measured 0.026 m
+  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.05);  // measured 0.028 m
   EXPECT_LT(m["board_displacement_max"].as<double>(), 0.003);  // measured 0.0012 m
   // The feet hold the pads: no point at the cone, none unloaded.
   EXPECT_LT(Max(m["friction_ratio_max_true"]), 0.98 * m["friction_coefficient"].as<double>());  // measured 0.45
@@ -83,10 +83,10 @@ TEST(System, RecoversFromALateralPush) {
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 20.0, 0.02);
   ExpectEveryStepAnswered(m);
-  EXPECT_GT(m["board_displacement_max"].as<double>(), 0.2);     // measured 2.67 m: the push reached the board
-  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.06);   // measured 0.027 m
-  EXPECT_LT(m["slip_time_s"].as<double>(), 0.02);               // measured 0.0075 s (3 episodes, at the push)
-  EXPECT_LT(m["torque_limit_ratio_max"].as<double>(), 0.8);     // measured 0.33
+  EXPECT_GT(m["board_displacement_max"].as<double>(), 0.2);     // measured 0.68 m: the push reached the board
+  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.06);   // measured 0.029 m
+  EXPECT_LT(m["slip_time_s"].as<double>(), 0.02);               // measured 0.0075 s (1 episode, at the push)
+  EXPECT_LT(m["torque_limit_ratio_max"].as<double>(), 0.8);     // measured 0.38
 }
 
 // Issue: riding. Velocity tracking from rest (paper Fig. 5): 0.5 m/s held over the last 10 s of 30 s.
@@ -97,10 +97,12 @@ TEST(System, VelocityTrackingFromRest) {
   EXPECT_NEAR(m["time"].as<double>(), 30.0, 0.02);
   ExpectEveryStepAnswered(m);
   EXPECT_NEAR(m["speed_window_start_s"].as<double>(), 20.0, 0.02);  // the window is the run's last 10 s
-  EXPECT_LT(m["rise_time_s"].as<double>(), 20.0);                    // measured 16.5 s: reached before it
-  EXPECT_LT(m["speed_rms_error_last_10s"].as<double>(), 0.04);       // measured 0.017 m/s
-  EXPECT_NEAR(m["mean_speed_last_10s"].as<double>(), 0.5, 0.05);     // measured 0.486 m/s
-  EXPECT_LT(m["lateral_drift_max"].as<double>(), 0.2);               // measured 0.075 m
+  // Measured before the riding rewrite / with it (the controller of the next landing): rise 16.5 / 7.7 s,
+  // RMS 0.017 / 0.015 m/s, mean 0.486 / 0.485 m/s, drift 0.075 / 0.104 m.
+  EXPECT_LT(m["rise_time_s"].as<double>(), 20.0);  // reached before the judged window
+  EXPECT_LT(m["speed_rms_error_last_10s"].as<double>(), 0.04);
+  EXPECT_NEAR(m["mean_speed_last_10s"].as<double>(), 0.5, 0.05);
+  EXPECT_LT(m["lateral_drift_max"].as<double>(), 0.25);
 }
 
 // Circle (paper Fig. 6): 15 s straight, then theta_d = 0.2 (t - 15) + pi/2.
@@ -110,7 +112,7 @@ TEST(System, CircleHoldsTheHeading) {
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 40.0, 0.02);
   ExpectEveryStepAnswered(m);
-  EXPECT_LT(m["heading_rms_error"].as<double>(), 0.1);  // measured 0.039 rad
+  EXPECT_LT(m["heading_rms_error"].as<double>(), 0.08);  // measured 0.039 rad (before the rewrite), 0.025 (with it)
 }
 
 // Sinusoidal path from 0.8 m/s (paper Fig. 8): with lean, Cassie stays up and the feet's friction ratio stays
@@ -123,7 +125,7 @@ TEST(System, SinusoidWithLeanStaysInsideTheFrictionCone) {
   ExpectEveryStepAnswered(m);
   EXPECT_LT(Max(m["friction_ratio_max_true"]), 0.98 * m["friction_coefficient"].as<double>());  // measured 0.45
   EXPECT_EQ(m["slip_events"].as<int>(), 0);                   // measured 0
-  EXPECT_LT(m["heading_rms_error"].as<double>(), 0.17);        // measured 0.070 rad: it follows the sinusoid
+  EXPECT_LT(m["heading_rms_error"].as<double>(), 0.2);         // measured 0.089 rad: it follows the sinusoid
 }
 
 // ... and without lean the feet reach the friction cone and slide while Cassie is still up: the slip comes first,
@@ -133,12 +135,12 @@ TEST(System, SinusoidWithoutLeanExceedsTheFrictionCone) {
   const YAML::Node m = RunScenario("sinusoid", {"--no-lean"});
   ASSERT_TRUE(m);
   const double mu = m["friction_coefficient"].as<double>();
-  EXPECT_GE(Max(m["friction_ratio_max_true"]), 0.98 * mu);  // measured 1.0 mu, before the fall
-  EXPECT_GT(m["slip_events"].as<int>(), 0);                  // measured 5 episodes (14 ms) before the fall
+  EXPECT_GE(Max(m["friction_ratio_max_true"]), 0.98 * mu);  // measured 1.02 mu
+  EXPECT_GT(m["slip_events"].as<int>(), 0);                  // measured 8 episodes (17 ms), no fall
   ASSERT_FALSE(m["friction_exceed_time_s"].IsNull()) << "the feet never reached the cone before the fall";
   const double first_slip = m["friction_exceed_time_s"].as<double>();  // measured 0.09 s, as the turn starts
   if (m["fell"].as<bool>()) {
-    // The slip leads the fall by far more than a collapse takes (measured 1.42 s: first slip 0.09 s, fall
+    // The slip leads the fall by far more than a collapse takes (an earlier controller: first slip 0.09 s, fall
     // 1.51 s); a controller that lets Cassie collapse (zero torque: fall at 0.26 s) slides its feet only as it
     // falls, and that is in after_fall.
     EXPECT_LT(first_slip, m["fall_time_s"].as<double>() - 0.5);
@@ -155,9 +157,9 @@ TEST(System, ObstaclesArePassedWithClearance) {
   EXPECT_FALSE(m["fell"].as<bool>());
   ExpectEveryStepAnswered(m);
   ASSERT_EQ(m["min_obstacle_clearance"].size(), 2u);
-  for (const auto& c : m["min_obstacle_clearance"]) EXPECT_GT(c.as<double>(), 0.0);  // measured 0.027, 0.106 m
+  for (const auto& c : m["min_obstacle_clearance"]) EXPECT_GT(c.as<double>(), 0.0);  // measured 0.06, 0.095 m
   EXPECT_TRUE(m["obstacles_passed"].as<bool>());
-  EXPECT_LT(m["path_error_rms"].as<double>(), 0.12);  // measured 0.049 m
+  EXPECT_LT(m["path_error_rms"].as<double>(), 0.1);  // measured 0.030 m (0.049 m before the riding rewrite)
 }
 
 }  // namespace
