@@ -36,7 +36,7 @@ struct ScenarioRun {
 ScenarioRun RunScenario(const std::string& name, const std::vector<std::string>& extra, bool keep_log = false) {
   ScenarioRun run;
   run.out = ::testing::TempDir() + "faults_" + name + "_" + std::to_string(getpid());
-  std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", run.out, "--no-plots", "--quiet"};
+  std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", run.out, "--overwrite", "--no-plots", "--quiet"};
   if (!keep_log) argv.push_back("--no-log");
   argv.insert(argv.end(), extra.begin(), extra.end());
   process::ChildProcess runner(argv, run.out + ".log");

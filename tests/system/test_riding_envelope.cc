@@ -25,7 +25,8 @@ ScenarioRun RunScenario(const std::string& name, const std::vector<std::string>&
   static int count = 0;
   const std::string out =
       ::testing::TempDir() + "envelope_" + name + "_" + std::to_string(getpid()) + "_" + std::to_string(count++);
-  std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", out, "--no-plots", "--no-log", "--quiet"};
+  std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", out, "--overwrite", "--no-plots", "--no-log",
+                                   "--quiet"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   process::ChildProcess runner(argv, out + ".log");
   ScenarioRun run;
