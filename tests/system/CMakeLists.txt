@@ -23,6 +23,23 @@ if(TARGET scenario)
              --gtest_filter=RidingEnvelope.${case})
     set_tests_properties(system.envelope.${case} PROPERTIES TIMEOUT 900)
   endforeach()
+
+  # Paths in any direction, planned around obstacles (spec files of tools/scenario/specs/).
+  add_executable(test_paths test_paths.cc)
+  target_compile_definitions(test_paths PRIVATE CSB_SCENARIO="$<TARGET_FILE:scenario>"
+                             CSB_SPEC_DIR="${CMAKE_SOURCE_DIR}/tools/scenario/specs")
+  target_link_libraries(test_paths PRIVATE csb_process yaml-cpp GTest::gtest_main)
+  add_dependencies(test_paths scenario)
+  foreach(case FigureEightOfTwo3mCircles WaypointPathAlongWorldX InfeasibleSpecIsRefusedWithTheReason
+               BadSpecFileIsRefusedWithFileKeyAndReason)
+    add_test(NAME system.paths.${case} COMMAND ${CSB_NETNS} $<TARGET_FILE:test_paths> --gtest_filter=Paths.${case})
+    set_tests_properties(system.paths.${case} PROPERTIES TIMEOUT 900)
+  endforeach()
+  foreach(seed 0 1 2)
+    add_test(NAME system.paths.RandomObstacleField.${seed} COMMAND ${CSB_NETNS} $<TARGET_FILE:test_paths>
+             --gtest_filter=Seeds/RandomObstacleField.PassedWithClearanceToTheGoal/${seed})
+    set_tests_properties(system.paths.RandomObstacleField.${seed} PROPERTIES TIMEOUT 900)
+  endforeach()
 endif()
 
 if(TARGET csb_controller AND TARGET csb_sim_bridge)

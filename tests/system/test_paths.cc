@@ -18,17 +18,17 @@
 namespace csb {
 namespace {
 
-struct Run {
+struct SpecRun {
   int rc = -1;
   std::string log;
   YAML::Node metrics;
 };
 
-Run RunSpec(const std::string& spec, const std::string& tag) {
+SpecRun RunSpec(const std::string& spec, const std::string& tag) {
   const std::string out = ::testing::TempDir() + "paths_" + tag + "_" + std::to_string(getpid());
   process::ChildProcess runner({CSB_SCENARIO, "--spec", spec, "--out", out, "--no-plots", "--no-log", "--quiet"},
                                out + ".log");
-  Run r;
+  SpecRun r;
   r.rc = runner.Wait(900);
   r.log = process::ReadFile(out + ".log");
   if (r.rc == 0) r.metrics = YAML::LoadFile(out + "/metrics.json");
@@ -50,7 +50,7 @@ void ExpectFollowedToTheEnd(const YAML::Node& m, double cross_track_rms) {
 
 // Two circles of 3 m diameter at 0.4 m/s, through their crossing twice, ending where they began.
 TEST(Paths, FigureEightOfTwo3mCircles) {
-  const Run r = RunSpec(std::string(CSB_SPEC_DIR) + "/figure_eight.yaml", "figure_eight");
+  const SpecRun r = RunSpec(std::string(CSB_SPEC_DIR) + "/figure_eight.yaml", "figure_eight");
   ASSERT_EQ(r.rc, 0) << r.log;
   ExpectFollowedToTheEnd(r.metrics, 0.15);
   std::printf("figure-eight: cross-track RMS %.3f m, worst %.3f m, end reached at %.1f s\n",
@@ -60,7 +60,7 @@ TEST(Paths, FigureEightOfTwo3mCircles) {
 
 // Waypoints that turn the board off its start heading (+y) onto world +x and ride 3 m along it to the end.
 TEST(Paths, WaypointPathAlongWorldX) {
-  const Run r = RunSpec(std::string(CSB_SPEC_DIR) + "/waypoints_x.yaml", "waypoints_x");
+  const SpecRun r = RunSpec(std::string(CSB_SPEC_DIR) + "/waypoints_x.yaml", "waypoints_x");
   ASSERT_EQ(r.rc, 0) << r.log;
   ExpectFollowedToTheEnd(r.metrics, 0.15);
   EXPECT_LT(r.metrics["path_cross_track_max"].as<double>(), 0.3);
@@ -87,7 +87,7 @@ class RandomObstacleField : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(RandomObstacleField, PassedWithClearanceToTheGoal) {
   const std::string text = RandomField(GetParam());
-  const Run r = RunSpec(WriteSpec("field_" + std::to_string(GetParam()), text), "field");
+  const SpecRun r = RunSpec(WriteSpec("field_" + std::to_string(GetParam()), text), "field");
   ASSERT_EQ(r.rc, 0) << text << r.log;
   const YAML::Node& m = r.metrics;
   EXPECT_FALSE(m["fell"].as<bool>());
@@ -110,18 +110,18 @@ TEST(Paths, InfeasibleSpecIsRefusedWithTheReason) {
     spec << (k ? ", " : "") << "[" << 1.5 * std::cos(2 * M_PI * k / 40) << ", " << 6 + 1.5 * std::sin(2 * M_PI * k / 40)
          << ", 0.15]";
   spec << "]\n";
-  const Run r = RunSpec(WriteSpec("walled_in", spec.str()), "walled_in");
+  const SpecRun r = RunSpec(WriteSpec("walled_in", spec.str()), "walled_in");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.log.find("no feasible path"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("keeps 0.21 m"), std::string::npos) << r.log;
 }
 
 TEST(Paths, BadSpecFileIsRefusedWithFileKeyAndReason) {
-  const Run missing = RunSpec("/nonexistent/spec.yaml", "missing");
+  const SpecRun missing = RunSpec("/nonexistent/spec.yaml", "missing");
   EXPECT_EQ(missing.rc, 2);
   EXPECT_NE(missing.log.find("/nonexistent/spec.yaml: cannot read"), std::string::npos) << missing.log;
   const std::string bad = WriteSpec("bad", "name: bad\nspeed: fast\n");
-  const Run r = RunSpec(bad, "bad");
+  const SpecRun r = RunSpec(bad, "bad");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.log.find(bad + ":2: speed: expected a number"), std::string::npos) << r.log;
 }

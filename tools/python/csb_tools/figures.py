@@ -60,6 +60,9 @@ def path_figure(report, out_dir):
         ax.plot(*page(c["est_x"], c["est_y"]), color="C0", linestyle=":", label="estimate")
     if report.has("x_d") and np.isfinite(c["x_d"]).any() and np.ptp(_finite(c["x_d"])) > 1e-6:
         ax.plot(*page(c["x_d"], c["y"]), color="k", linestyle="--", label="desired path")
+    planned = report.planned_path()
+    if planned is not None:
+        ax.plot(*page(*planned), color="k", linestyle="--", linewidth=1.0, label="path (planned or given)")
     if report.has("theta"):
         for i in np.unique(np.linspace(0, report.rows - 1, BOARDS_DRAWN).astype(int)):
             x, y, theta = c["x"][i], c["y"][i], c["theta"][i]

@@ -28,6 +28,16 @@ class Report:
     def mu(self):
         return self.metrics.get("friction_coefficient")
 
+    def planned_path(self):
+        """(x, y) arrays of the path ridden (path.csv, written by the runner for a spec with a path), or None."""
+        path = os.path.join(self.directory, "path.csv")
+        if not os.path.isfile(path):
+            return None
+        columns = read_timeseries(path)
+        if "x" not in columns or len(columns["x"]) < 2:
+            return None
+        return columns["x"], columns["y"]
+
     def obstacles(self):
         """(x, y, radius) of each obstacle: metrics.json "obstacles" if the runner wrote them, else the spheres
         named obstacle* in the scenario's MJCF scene (models/scene_<scenario>.xml)."""
