@@ -1,6 +1,8 @@
 #include "scene_builder.h"
 
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -38,9 +40,21 @@ bool WriteSceneWithObstacles(const std::string& base_path, const std::vector<Sce
   std::stringstream buffer;
   buffer << in.rdbuf();
   std::string xml = buffer.str();
-  const size_t slash = base_path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "./" : base_path.substr(0, slash + 1);
-  // MuJoCo resolves an include relative to the main file: absolute, they load from the report directory too.
+  // MuJoCo 2.2 joins every include to the main file's directory, absolute or not: the base's includes become
+  // paths relative to where the scene is written, through the root.
+  char base_real[PATH_MAX], out_dir_real[PATH_MAX];
+  const size_t out_slash = out_path.find_last_of('/');
+  const std::string out_dir = out_slash == std::string::npos ? "." : out_path.substr(0, out_slash + 1);
+  if (!realpath(base_path.c_str(), base_real) || !realpath(out_dir.c_str(), out_dir_real)) {
+    *error = "cannot resolve the scene '" + base_path + "' or the directory of '" + out_path + "'";
+    return false;
+  }
+  const std::string base_abs = base_real;
+  std::string dir;
+  for (const char* c = out_dir_real; *c; ++c)
+    if (*c == '/' && c[1] != '\0') dir += "../";
+  if (std::string(out_dir_real) == "/") dir.clear();
+  dir += base_abs.substr(1, base_abs.find_last_of('/'));
   const std::string key = "<include file=\"";
   for (size_t at = xml.find(key); at != std::string::npos; at = xml.find(key, at + key.size())) {
     const size_t name = at + key.size();

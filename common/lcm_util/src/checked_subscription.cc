@@ -32,9 +32,10 @@ template <>
 bool CountsFit<operator_command_t>(const uint8_t* data, int size) {
   operator_command_t empty{};
   empty.num_path_points = 0;
-  const int base = EmptySize(empty);  // num_path_points is the last fixed field
+  // ... int32 num_path_points, double path_x[n], double path_y[n], boolean path_closed (one byte, last).
+  const int base = EmptySize(empty);
   if (size < base) return false;
-  const int32_t n = ReadInt32(data + base - 4);
+  const int32_t n = ReadInt32(data + base - 5);
   return n >= 0 && n <= (size - base) / 16 && size == base + 16 * n;
 }
 
