@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   csb::ModelVariation variation;
   app.add_option("--pad-friction", variation.pad_friction, "friction of the feet on the pads (scene: 1.0)")
       ->check(CLI::Range(0.01, 3.0));
+  app.add_option("--latency-histogram", options.latency_histogram_path,
+                 "write the sample-to-command latency histogram here (CSV) at the end");
   app.add_option("--board-mass", variation.board_mass, "mass of the board with pads and wheels, kg (scene: 3.3)")
       ->check(CLI::Range(0.1, 50.0));
   app.add_flag("--viewer", viewer, "open the MuJoCo window (needs a display)");

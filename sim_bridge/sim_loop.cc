@@ -31,6 +31,13 @@ SimLoop::SimLoop(lcm::LCM* lcm, std::unique_ptr<CassieBoardSim> sim, const SimLo
   c_late_ = status_.AddCounter("commands_late");
   c_timeouts_ = status_.AddCounter("command_timeouts");
   c_warnings_ = status_.AddCounter("mujoco_warnings");
+  c_repeated_ = status_.AddCounter("commands_repeated");
+  c_latency_samples_ = status_.AddCounter("latency_samples");
+  c_latency_p50_ = status_.AddCounter("latency_p50_us");
+  c_latency_p90_ = status_.AddCounter("latency_p90_us");
+  c_latency_p99_ = status_.AddCounter("latency_p99_us");
+  c_latency_max_ = status_.AddCounter("latency_max_us");
+  published_seq_.fill(-1);
   lcm_->subscribe(channel::kMotorCommand, &SimLoop::OnCommand, this);
 }
 
@@ -41,14 +48,22 @@ void SimLoop::OnCommand(const lcm::ReceiveBuffer*, const std::string&, const mot
     status_.Increment(c_dropped_);
     return;
   }
+  const int64_t now = MonotonicMicros();
+  NoteAnswered(msg->sample_seq, now);
   if (options_.lockstep && msg->sample_seq != seq_) {  // an answer to an older sample, or from the future
     status_.Increment(c_stale_);
+    return;
+  }
+  if (options_.lockstep && command_for_current_) {
+    // A second answer to the same sample (say, the controller's damping after a pause of the loop) would make
+    // the step depend on which of the two came first: the first one is the answer, as on the robot.
+    status_.Increment(c_repeated_);
     return;
   }
   command_ = *msg;
   have_command_ = true;
   command_for_current_ = true;
-  last_command_wall_us_ = MonotonicMicros();
+  last_command_wall_us_ = now;
   status_.Increment(c_commands_);
 }
 
@@ -65,6 +80,23 @@ void SimLoop::PublishSample() {
   truth_pub_.Publish(truth_);
   board_pub_.Publish(board_);
   output_pub_.Publish(output_);
+  NotePublished(seq_, MonotonicMicros());
+}
+
+void SimLoop::NotePublished(int64_t seq, int64_t wall_us) {
+  // A resent sample counts from its last publication: its first one may have gone out before anyone listened.
+  const int slot = static_cast<int>(seq % kLatencySlots);
+  published_seq_[slot] = seq;
+  published_wall_us_[slot] = wall_us;
+  answered_[slot] = false;
+}
+
+void SimLoop::NoteAnswered(int64_t seq, int64_t wall_us) {
+  if (seq < 0) return;
+  const int slot = static_cast<int>(seq % kLatencySlots);
+  if (published_seq_[slot] != seq || answered_[slot]) return;
+  answered_[slot] = true;
+  latency_.Record(wall_us - published_wall_us_[slot]);
 }
 
 void SimLoop::ApplyCommandAndStep() {
@@ -88,11 +120,32 @@ void SimLoop::ApplyCommandAndStep() {
   status_.Set(c_warnings_, sim_->warning_count());
 }
 
-void SimLoop::PublishStatus(bool force) { status_.MaybePublish(MonotonicMicros(), 100000, force); }
+void SimLoop::PublishStatus(bool force) {
+  const int64_t now = MonotonicMicros();
+  constexpr int64_t kPeriodUs = 100000;
+  if (!force && now - last_status_us_ < kPeriodUs) return;
+  last_status_us_ = now;
+  // The percentiles scan the histogram: at the status rate, not per step.
+  status_.Set(c_latency_samples_, latency_.count());
+  status_.Set(c_latency_p50_, latency_.Percentile(0.5));
+  status_.Set(c_latency_p90_, latency_.Percentile(0.9));
+  status_.Set(c_latency_p99_, latency_.Percentile(0.99));
+  status_.Set(c_latency_max_, latency_.max_us());
+  status_.MaybePublish(now, kPeriodUs, true);
+}
 
 int SimLoop::Run() {
-  const int rc = options_.lockstep ? RunLockstep() : RunRealtime();
+  int rc = options_.lockstep ? RunLockstep() : RunRealtime();
   PublishStatus(true);
+  if (!options_.latency_histogram_path.empty() && !latency_.WriteCsv(options_.latency_histogram_path)) {
+    std::fprintf(stderr, "sim_bridge: cannot write the latency histogram to '%s'\n",
+                 options_.latency_histogram_path.c_str());
+    if (rc == 0) rc = 2;
+  }
+  std::fprintf(stderr, "sim_bridge: sample-to-command latency over %lld samples: p50 %lld us, p90 %lld us, "
+               "p99 %lld us, max %lld us\n", static_cast<long long>(latency_.count()),
+               static_cast<long long>(latency_.Percentile(0.5)), static_cast<long long>(latency_.Percentile(0.9)),
+               static_cast<long long>(latency_.Percentile(0.99)), static_cast<long long>(latency_.max_us()));
   std::fprintf(stderr, "sim_bridge: %lld steps, %lld commands, %lld invalid, %lld stale, %lld resends, %lld overruns\n",
                static_cast<long long>(status_.Value(c_steps_)), static_cast<long long>(status_.Value(c_commands_)),
                static_cast<long long>(status_.Value(c_dropped_)), static_cast<long long>(status_.Value(c_stale_)),

@@ -12,6 +12,7 @@
 #include <csb/board_sensors_t.hpp>
 #include <csb/cassie_robot_input.h>
 #include <csb/ground_truth_t.hpp>
+#include <csb/lcm_util/latency_histogram.h>
 #include <csb/lcm_util/message_publisher.h>
 #include <csb/lcm_util/status_publisher.h>
 #include <csb/motor_command_t.hpp>
@@ -37,6 +38,7 @@ struct SimLoopOptions {
   int lockstep_resend_ms = 200;      // republish the current sample when no answer came in this long
   double lockstep_give_up_s = 10.0;  // exit with an error when no command at all arrives for this long
   int64_t realtime_command_timeout_us = kRobotInputTimeoutUs;  // robot behaviour: zero torque after the last command
+  std::string latency_histogram_path;  // where the sample-to-command latency histogram goes (CSV); empty: nowhere
 };
 
 class SimLoop {
@@ -56,6 +58,9 @@ class SimLoop {
   // LCM error.
   int SleepHandlingMessages(const timespec& until);
   void PublishStatus(bool force);
+  // Sample-to-command latency: wall time from publishing sample `seq` to receiving its first command.
+  void NotePublished(int64_t seq, int64_t wall_us);
+  void NoteAnswered(int64_t seq, int64_t wall_us);
 
   lcm::LCM* lcm_;
   std::unique_ptr<CassieBoardSim> sim_;
@@ -67,6 +72,7 @@ class SimLoop {
   MessagePublisher<ground_truth_t> truth_pub_;
   StatusPublisher status_;
   int c_steps_, c_commands_, c_dropped_, c_stale_, c_resends_, c_overruns_, c_late_, c_timeouts_, c_warnings_;
+  int c_repeated_, c_latency_samples_, c_latency_p50_, c_latency_p90_, c_latency_p99_, c_latency_max_;
 
   robot_output_t output_{};
   board_sensors_t board_{};
@@ -76,6 +82,12 @@ class SimLoop {
   bool have_command_ = false;
   bool command_for_current_ = false;
   int64_t last_command_wall_us_ = -1;
+  // The publishing times of the last samples (a real-time answer may come a few periods late), by seq modulo.
+  static constexpr int kLatencySlots = 64;
+  std::array<int64_t, kLatencySlots> published_seq_{}, published_wall_us_{};
+  std::array<bool, kLatencySlots> answered_{};
+  LatencyHistogram latency_;
+  int64_t last_status_us_ = -1;
 };
 
 }  // namespace csb

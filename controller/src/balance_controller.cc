@@ -1,6 +1,7 @@
 #include "csb/controller/balance_controller.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -131,8 +132,11 @@ bool BalanceController::Compute(const BalanceState& state, const BalanceReferenc
   qp_.gradient.head<qp::kNumEdgeWeights>().noalias() -=
       2.0 * (qp_input_.contact_jacobian_transpose * qp_.edges).transpose() * wh;
 
+  const auto solve_start = std::chrono::steady_clock::now();
   const qp::QpStatus status =
       solver_.Solve(qp_.hessian, qp_.gradient, qp_.rows, qp_.row_lower, qp_.row_upper, qp_.lower, qp_.upper, x_);
+  out->qp_solve_time_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - solve_start).count();
   out->qp_iterations = solver_.iterations();
   const bool solved = status == qp::QpStatus::kSolved;
   out->qp_status = solved ? 0 : (status == qp::QpStatus::kIterationLimit ? 1 : 2);

@@ -10,7 +10,7 @@
 namespace csb::controller {
 
 ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, int8_t initial_mode,
-                               const std::string& state_channel_prefix)
+                               const std::string& state_channel_prefix, const NodeTiming& timing)
     : lcm_(lcm),
       config_(config),
       model_(cassie_model::CassieModel::FromUrdfFile(config.urdf_path)),
@@ -23,7 +23,9 @@ ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, in
       status_(lcm, "controller"),
       // Operator commands have variable-length arrays: decoded with counts bounded by the bytes received.
       operator_sub_(lcm, channel::kOperatorCommand, [this](const operator_command_t& c) { OnOperator(c); }),
-      mode_(initial_mode) {
+      mode_(initial_mode),
+      timing_(timing),
+      pairing_(timing.board_wait_us) {
   c_ticks_ = status_.AddCounter("ticks");
   c_damping_ = status_.AddCounter("damping_ticks");
   c_qp_fallback_ = status_.AddCounter("qp_iteration_limit");
@@ -36,6 +38,9 @@ ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, in
   c_operator_expired_ = status_.AddCounter("operator_command_expired");
   c_tick_overruns_ = status_.AddCounter("tick_over_100us");
   c_max_tick_us_ = status_.AddCounter("max_tick_us");
+  c_paired_ = status_.AddCounter("ticks_with_board_of_same_sample");
+  c_unpaired_ = status_.AddCounter("ticks_without_board_of_same_sample");
+  c_stale_damping_ = status_.AddCounter("stale_state_damping_commands");
   lcm_->subscribe(state_channel_prefix + channel::kRobotState, &ControllerNode::OnRobotState, this);
   lcm_->subscribe(state_channel_prefix + channel::kBoardState, &ControllerNode::OnBoardState, this);
   state_.q.setZero();
@@ -44,8 +49,8 @@ ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, in
 
 void ControllerNode::OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* msg) {
   if (!std::isfinite(msg->theta) || !std::isfinite(msg->psi) || !std::isfinite(msg->thetad)) return;
-  board_ = *msg;
-  have_board_ = true;
+  pairing_.OnBoardState(*msg);
+  TickIfReady(MonotonicMicros());
 }
 
 void ControllerNode::OnOperator(const operator_command_t& command) {
@@ -76,10 +81,41 @@ void ControllerNode::OnOperator(const operator_command_t& command) {
 }
 
 void ControllerNode::OnRobotState(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg) {
-  Tick(*msg, MonotonicMicros());
+  const int64_t now = MonotonicMicros();
+  if (pairing_.waiting()) {  // the next sample came first: the waiting one's board state is lost
+    const board_state_t* board = nullptr;
+    const robot_state_t& waiting = pairing_.Take(&board);
+    Tick(waiting, board, pairing_.robot_arrival_us());
+  }
+  // The operator's commands are judged against the state's clock from its arrival, not from its tick.
+  operator_gate_.OnStateTime(msg->utime);
+  if (have_pending_operator_) {
+    have_pending_operator_ = false;
+    OnOperator(pending_operator_);
+  }
+  pairing_.OnRobotState(*msg, now);
+  TickIfReady(now);
+}
+
+void ControllerNode::TickIfReady(int64_t now_us) {
+  if (!pairing_.Ready(now_us)) return;
+  const board_state_t* board = nullptr;
+  const robot_state_t& state = pairing_.Take(&board);
+  Tick(state, board, pairing_.robot_arrival_us());
 }
 
 void ControllerNode::SetState(int8_t state, const char* detail) { status_.SetState(state, detail); }
+
+void ControllerNode::DampWhileStale(int64_t now_us) {
+  const SafetyVerdict idle = safety_.CheckIdle(now_us);
+  if (idle != SafetyVerdict::kStale || last_sample_seq_ < 0) return;
+  // The robot holds the last torques for 10 ms and then zeroes them; damping is the safer end, commanded at once.
+  if (last_stale_damping_us_ >= 0 && now_us - last_stale_damping_us_ < timing_.stale_damping_period_us) return;
+  last_stale_damping_us_ = now_us;
+  status_.Increment(c_stale_damping_);
+  PublishDamping(last_sample_seq_, last_utime_, idle);
+  SetState(process_status_t::STATE_STALE_INPUT, ToString(idle));
+}
 
 void ControllerNode::PublishDamping(int64_t sample_seq, int64_t utime, SafetyVerdict why) {
   command_.utime = utime;
@@ -95,20 +131,21 @@ void ControllerNode::PublishDamping(int64_t sample_seq, int64_t utime, SafetyVer
   SetState(process_status_t::STATE_DAMPING, why == SafetyVerdict::kOk ? "operator: damping" : ToString(why));
 }
 
-void ControllerNode::Tick(const robot_state_t& s, int64_t now_us) {
+void ControllerNode::Tick(const robot_state_t& s, const board_state_t* board, int64_t received_us) {
   const int64_t start = MonotonicMicros();
   status_.Increment(c_ticks_);
+  status_.Set(c_paired_, pairing_.paired());
+  status_.Set(c_unpaired_, pairing_.unpaired());
+  const bool have_board = board != nullptr;
+  static const board_state_t kNoBoard{};
+  const board_state_t& board_state = have_board ? *board : kNoBoard;
+  last_stale_damping_us_ = -1;
   last_sample_seq_ = s.sample_seq;
   last_utime_ = s.utime;
-  operator_gate_.OnStateTime(s.utime);
-  if (have_pending_operator_) {
-    have_pending_operator_ = false;
-    OnOperator(pending_operator_);
-  }
   const bool expired = operator_gate_.Expired();
   if (expired && !operator_expired_) status_.Increment(c_operator_expired_);  // the ride planner stops riding
   operator_expired_ = expired;
-  const SafetyVerdict verdict = safety_.CheckState(s, now_us);
+  const SafetyVerdict verdict = safety_.CheckState(s, received_us);
   if (verdict != SafetyVerdict::kOk || mode_ == operator_command_t::MODE_DAMPING ||
       mode_ == operator_command_t::MODE_IDLE) {
     PublishDamping(s.sample_seq, s.utime, verdict);
@@ -124,16 +161,16 @@ void ControllerNode::Tick(const robot_state_t& s, int64_t now_us) {
     state_.q[7 + j] = s.joint_position[j];
     state_.v[6 + j] = s.joint_velocity[j];
   }
-  state_.psi = have_board_ ? board_.psi : 0.0;
-  state_.psi_rate = have_board_ ? board_.psid : 0.0;
-  ref_.board_heading = have_board_ ? board_.theta : 0.0;
-  ref_.board_heading_rate = have_board_ ? board_.thetad : 0.0;
+  state_.psi = have_board ? board_state.psi : 0.0;
+  state_.psi_rate = have_board ? board_state.psid : 0.0;
+  ref_.board_heading = have_board ? board_state.theta : 0.0;
+  ref_.board_heading_rate = have_board ? board_state.thetad : 0.0;
   // In a turn the feet accelerate towards the centre with the board: omega x v (the CoM must follow it).
-  ref_.com_acceleration = have_board_ ? Eigen::Vector3d(-board_.thetad * board_.yd, board_.thetad * board_.xd, 0.0)
+  ref_.com_acceleration = have_board ? Eigen::Vector3d(-board_state.thetad * board_state.yd, board_state.thetad * board_state.xd, 0.0)
                                       : Eigen::Vector3d::Zero();
 
   const std::array<double, 2> hip_yaw = {s.joint_position[kLeftHipYaw], s.joint_position[kRightHipYaw]};
-  ride_.Update(s.utime, mode_ == operator_command_t::MODE_RIDE && have_board_, board_, hip_yaw, &ref_, &ride_debug_);
+  ride_.Update(s.utime, mode_ == operator_command_t::MODE_RIDE && have_board, board_state, hip_yaw, &ref_, &ride_debug_);
   const bool solved = balance_.Compute(state_, ref_, &out_);
   if (out_.qp_status == 1) status_.Increment(c_qp_fallback_);
   if (!solved) status_.Increment(c_qp_failed_);
@@ -176,7 +213,7 @@ void ControllerNode::Tick(const robot_state_t& s, int64_t now_us) {
   debug_.turn_curvature = ride_debug_.curvature;
   debug_.qp_iterations = out_.qp_iterations;
   debug_.qp_status = static_cast<int8_t>(out_.qp_status);
-  debug_.qp_solve_time_us = 0;
+  debug_.qp_solve_time_us = out_.qp_solve_time_us;
   debug_.tick_time_us = static_cast<double>(tick_us);
   debug_pub_.Publish(debug_);
 }
@@ -184,15 +221,17 @@ void ControllerNode::Tick(const robot_state_t& s, int64_t now_us) {
 int ControllerNode::Run(double duration_s) {
   const int64_t start = MonotonicMicros();
   while (duration_s <= 0 || MonotonicMicros() - start < duration_s * 1e6) {
-    if (HandleAvailable(lcm_, 1) < 0) {
+    // Short waits while a robot state waits for its board state or damping is due; otherwise 1 ms.
+    const int64_t wait_us = pairing_.waiting() ? timing_.board_wait_us / 4 + 1
+                            : last_stale_damping_us_ >= 0 ? timing_.stale_damping_period_us
+                                                          : 1000;
+    if (HandleAvailableMicros(lcm_, wait_us) < 0) {
       std::fprintf(stderr, "controller: LCM error\n");
       return 3;
     }
     const int64_t now = MonotonicMicros();
-    const SafetyVerdict idle = safety_.CheckIdle(now);
-    if (idle == SafetyVerdict::kStale) {
-      SetState(process_status_t::STATE_STALE_INPUT, ToString(idle));
-    }
+    TickIfReady(now);
+    DampWhileStale(now);
     status_.Set(c_undecodable_operator_, operator_sub_.dropped());
     status_.MaybePublish(now);
   }

@@ -33,7 +33,8 @@ endforeach()
 # Tests of the controller's config loader, safety monitor, operator command checks (controller.*) and of its LCM
 # loop (controller.node.*, in a private network namespace).
 if(TARGET csb_controller)
-  add_executable(test_controller controller_config_test.cc safety_monitor_test.cc operator_command_gate_test.cc)
+  add_executable(test_controller controller_config_test.cc safety_monitor_test.cc operator_command_gate_test.cc
+                 sample_pairing_test.cc)
   target_link_libraries(test_controller PRIVATE csb_controller yaml-cpp GTest::gtest_main)
   target_compile_definitions(test_controller PRIVATE
     CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/controller/config/controller.yaml" CSB_MODEL_DIR="${CSB_MODEL_DIR}")
@@ -45,7 +46,8 @@ if(TARGET csb_controller)
     CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/controller/config/controller.yaml"
     CSB_FUZZ_CORPUS="${CMAKE_SOURCE_DIR}/tests/fuzz/corpus")
   foreach(case OperatorCommandsWithImpossibleCountsAreCountedNotDecoded
-               MalformedStaleAndReorderedOperatorCommandsAreCounted)
+               MalformedStaleAndReorderedOperatorCommandsAreCounted
+               CommandsDoNotDependOnWhetherTheBoardStateCameFirst StaleStateIsAnsweredWithDampingCommands)
     add_test(NAME controller.node.${case}
              COMMAND ${CSB_NETNS} $<TARGET_FILE:test_controller_node> --gtest_filter=ControllerNodeTest.${case})
     set_tests_properties(controller.node.${case} PROPERTIES TIMEOUT 60)

@@ -3,10 +3,15 @@
 // process.
 #include "csb/controller/controller_node.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -111,6 +116,123 @@ TEST_F(ControllerNodeTest, MalformedStaleAndReorderedOperatorCommandsAreCounted)
   EXPECT_EQ(Counter("operator_commands_stale"), 2);
   EXPECT_EQ(Counter("operator_commands_out_of_order"), 1);
   EXPECT_EQ(Counter("operator_commands_rejected"), 7);
+}
+
+// A standing Cassie's state for sample `seq` (the joints of the nominal stance, roughly) and its board state,
+// whose heading changes with every sample so that a tick shows which board state it used.
+robot_state_t StandingState(int64_t seq) {
+  robot_state_t s{};
+  s.utime = 1'000'000 + 500 * seq;
+  s.sample_seq = seq;
+  s.pelvis_position[2] = 1.0;
+  s.pelvis_orientation[0] = 1.0;
+  const double stance[7] = {0.0, 0.0, 0.5, -1.2, 0.0, 1.4, -1.6};  // per leg: roll, yaw, pitch, knee, shin, tarsus, toe
+  for (int leg = 0; leg < 2; ++leg)
+    for (int j = 0; j < 7; ++j) s.joint_position[7 * leg + j] = stance[j];
+  return s;
+}
+
+board_state_t BoardStateOf(int64_t seq) {
+  board_state_t b{};
+  b.utime = 1'000'000 + 500 * seq;
+  b.sample_seq = seq;
+  b.theta = M_PI / 2 + 0.02 * static_cast<double>(seq);
+  b.thetad = 0.1;
+  return b;
+}
+
+// The commands a fresh controller (standing) sends for samples 1..n published with each board state before
+// (board_first) or after its robot state.
+std::vector<motor_command_t> CommandsFor(const ControllerConfig& config, int n, bool board_first) {
+  lcm::LCM lcm(channel::kDefaultLcmUrl), probe(channel::kDefaultLcmUrl);
+  EXPECT_TRUE(lcm.good() && probe.good());
+  std::vector<motor_command_t> commands;
+  CheckedSubscription<motor_command_t> sub(&probe, channel::kMotorCommand,
+                                           [&commands](const motor_command_t& c) { commands.push_back(c); });
+  ControllerNode node(&lcm, config, operator_command_t::MODE_STAND);
+  for (int k = 1; k <= n; ++k) {
+    const robot_state_t robot = StandingState(k);
+    const board_state_t board = BoardStateOf(k);
+    if (board_first) probe.publish(channel::kBoardState, &board);
+    probe.publish(channel::kRobotState, &robot);
+    if (!board_first) probe.publish(channel::kBoardState, &board);
+  }
+  EXPECT_EQ(node.Run(0.3), 0);
+  for (int i = 0; i < 20; ++i) HandleAvailable(&probe, 5);
+  return commands;
+}
+
+// Item 2 of the transport issue: over one socket per channel the board state may come before or after its robot
+// state; the commands must not depend on which. (Before the pairing, the robot-first order ticked each sample
+// with the previous sample's board heading.) Damping after the last sample (the state goes stale) is not counted.
+TEST_F(ControllerNodeTest, CommandsDoNotDependOnWhetherTheBoardStateCameFirst) {
+  constexpr int kSamples = 20;
+  std::vector<motor_command_t> robot_first = CommandsFor(config_, kSamples, false);
+  std::vector<motor_command_t> board_first = CommandsFor(config_, kSamples, true);
+  auto torque_commands = [](std::vector<motor_command_t>* c) {
+    c->erase(std::remove_if(c->begin(), c->end(),
+                            [](const motor_command_t& m) { return m.mode != motor_command_t::MODE_TORQUE; }),
+             c->end());
+  };
+  torque_commands(&robot_first);
+  torque_commands(&board_first);
+  ASSERT_EQ(robot_first.size(), static_cast<size_t>(kSamples));
+  ASSERT_EQ(board_first.size(), static_cast<size_t>(kSamples));
+  double largest_torque = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    EXPECT_EQ(robot_first[i].sample_seq, i + 1);
+    EXPECT_EQ(board_first[i].sample_seq, i + 1);
+    for (int k = 0; k < kNumMotors; ++k) {
+      EXPECT_EQ(robot_first[i].torque[k], board_first[i].torque[k]) << "sample " << i + 1 << " motor " << k;
+      largest_torque = std::max(largest_torque, std::fabs(robot_first[i].torque[k]));
+    }
+  }
+  EXPECT_GT(largest_torque, 1.0);  // the law acted on the states (a silent controller would pass the comparison)
+}
+
+// Item 5 of the transport issue: when the state stops (a dead estimator), the controller damps the motors itself,
+// at the robot's rate, instead of going silent until the robot's 10 ms input timeout zeroes them; and not before
+// stale_state_ms.
+TEST_F(ControllerNodeTest, StaleStateIsAnsweredWithDampingCommands) {
+  ASSERT_TRUE(lcm_.good() && probe_.good());
+  std::vector<std::pair<int64_t, motor_command_t>> commands;
+  CheckedSubscription<motor_command_t> sub(&probe_, channel::kMotorCommand, [&commands](const motor_command_t& c) {
+    commands.emplace_back(MonotonicMicros(), c);
+  });
+  ControllerNode node(&lcm_, config_, operator_command_t::MODE_STAND);
+  std::thread loop([&node] { EXPECT_EQ(node.Run(0.3), 0); });
+  usleep(50'000);
+  const robot_state_t robot = StandingState(7);
+  const board_state_t board = BoardStateOf(7);
+  probe_.publish(channel::kBoardState, &board);
+  const int64_t published_us = MonotonicMicros();
+  probe_.publish(channel::kRobotState, &robot);
+  const int64_t end = MonotonicMicros() + 200'000;
+  while (MonotonicMicros() < end) HandleAvailable(&probe_, 1);
+  loop.join();
+  for (int i = 0; i < 20; ++i) HandleAvailable(&probe_, 5);
+
+  ASSERT_GE(commands.size(), 2u);
+  EXPECT_EQ(commands[0].second.mode, +motor_command_t::MODE_TORQUE);
+  EXPECT_EQ(commands[0].second.sample_seq, 7);
+  int damping = 0;
+  for (size_t i = 1; i < commands.size(); ++i) {
+    const motor_command_t& c = commands[i].second;
+    EXPECT_EQ(c.mode, +motor_command_t::MODE_DAMPING);
+    EXPECT_EQ(c.sample_seq, 7);  // the last sample it had: an answer the lockstep simulator takes for a repeat
+    for (int k = 0; k < kNumMotors; ++k) {
+      EXPECT_EQ(c.torque[k], 0.0);
+      EXPECT_EQ(c.damping[k], config_.safety.damping_gain);
+    }
+    damping += c.mode == motor_command_t::MODE_DAMPING;
+  }
+  ASSERT_GE(commands.size(), 2u);
+  EXPECT_GE(1e-3 * static_cast<double>(commands[1].first - published_us), config_.safety.stale_state_ms);
+  // About 0.2 s of stale state at 2 kHz is 400 commands; a loaded machine delivers fewer, never as few as 50.
+  EXPECT_GE(damping, 50);
+  ASSERT_FALSE(status_.counter_name.empty()) << "no status from the controller";
+  // Its last status, at the end of its run, counts them too (loopback multicast may drop a few on a busy machine).
+  EXPECT_GE(Counter("stale_state_damping_commands"), damping);
 }
 
 }  // namespace

@@ -178,12 +178,13 @@ void RunFor(lcm::LCM* lcm, double seconds) {
 }
 
 // What a process killed while Cassie stands (sim_bridge at the 2 kHz wall clock) and started again does to the
-// applied torques.
+// commands and the applied torques.
 struct KillRestart {
-  double zero_ms = -1;          // kill -> first ground truth with all applied torques zero (wall, over LCM)
-  bool stayed_zero = true;      // until the first command after the restart
-  double command_ratio = 0.0;   // largest commanded |torque| / clamp after the restart
-  double applied_ratio = 0.0;   // largest applied |torque| / clamp after the restart
+  double zero_ms = -1;           // kill -> first ground truth with all applied torques zero (wall, over LCM)
+  bool stayed_zero = true;       // from then until the first torque command after the restart
+  double damping_ms = -1;        // kill -> first damping command (wall, over LCM)
+  int torque_commands_between = 0;  // torque commands between the first damping one and the restart
+  double restart_step = -1;      // max_k |first torque command after the restart - last before the kill| / clamp_k
   size_t commands_after_restart = 0;
 };
 
@@ -219,9 +220,30 @@ KillRestart KillAndRestart(const std::string& victim) {
   const size_t commands_before_restart = observer.commands.size();
   killed = std::make_unique<process::ChildProcess>(argv, dir + "_" + victim + "2.log");
   while (sim.Running() && MonotonicMicros() < deadline) HandleAvailable(&lcm, 1);
-  r.commands_after_restart = observer.commands.size() - commands_before_restart;
-  if (r.commands_after_restart == 0) return r;
-  const int64_t restart_wall = observer.commands[commands_before_restart].first;
+
+  // The restart: the first torque command after the kill (damping ones come from the controller that lost its
+  // state); the reference: the last torque command before the kill.
+  const motor_command_t* last_before_kill = nullptr;
+  size_t restart = observer.commands.size();
+  int64_t damping_wall = -1;
+  for (size_t i = 0; i < observer.commands.size(); ++i) {
+    const auto& [wall, c] = observer.commands[i];
+    const bool torque = c.mode == motor_command_t::MODE_TORQUE;
+    if (wall <= kill_wall) {
+      if (torque) last_before_kill = &c;
+      continue;
+    }
+    if (i >= commands_before_restart && torque) {
+      restart = i;
+      break;
+    }
+    if (c.mode == motor_command_t::MODE_DAMPING && damping_wall < 0) damping_wall = wall;
+    if (damping_wall >= 0 && torque) ++r.torque_commands_between;
+  }
+  r.commands_after_restart = observer.commands.size() - std::min(restart, observer.commands.size());
+  if (damping_wall >= 0) r.damping_ms = 1e-3 * static_cast<double>(damping_wall - kill_wall);
+  if (r.commands_after_restart == 0 || last_before_kill == nullptr) return r;
+  const int64_t restart_wall = observer.commands[restart].first;
 
   // Zero torque from the first truth that has it after the kill until the restarted loop commands.
   int64_t zero_wall = -1;
@@ -231,44 +253,48 @@ KillRestart KillAndRestart(const std::string& victim) {
     if (zero_wall >= 0 && t.max_abs_torque != 0.0) r.stayed_zero = false;
   }
   if (zero_wall >= 0) r.zero_ms = 1e-3 * static_cast<double>(zero_wall - kill_wall);
-  for (size_t i = commands_before_restart; i < observer.commands.size(); ++i)
-    for (int k = 0; k < kNumMotors; ++k)
-      r.command_ratio = std::max(r.command_ratio, std::fabs(observer.commands[i].second.torque[k]) / clamp[k]);
-  for (const auto& t : observer.truths)
-    if (t.wall_us >= restart_wall)
-      for (int k = 0; k < kNumMotors; ++k)
-        r.applied_ratio = std::max(r.applied_ratio, std::fabs(t.torque[k]) / clamp[k]);
-  std::printf("%s SIGKILL -> applied torques zero: %.1f ms (wall, as seen over LCM); after the restart: %zu "
-              "commands, largest commanded torque %.2f of the clamp, largest applied %.2f\n",
-              victim.c_str(), r.zero_ms, r.commands_after_restart, r.command_ratio, r.applied_ratio);
+  r.restart_step = 0.0;
+  for (int k = 0; k < kNumMotors; ++k)
+    r.restart_step = std::max(r.restart_step,
+                              std::fabs(observer.commands[restart].second.torque[k] - last_before_kill->torque[k]) /
+                                  clamp[k]);
+  std::printf("%s SIGKILL -> first damping command %.1f ms, applied torques zero %.1f ms (wall, as seen over "
+              "LCM); after the restart: %zu commands, the first one %.3f of the clamp from the last before the kill\n",
+              victim.c_str(), r.damping_ms, r.zero_ms, r.commands_after_restart, r.restart_step);
   return r;
 }
 
-// (c) The controller is SIGKILLed while Cassie stands: the applied torques must be zero (sim_bridge's safe state,
-// the robot's 10 ms input timeout; on the robot path hw_bridge's supervisor damps, tests/hw_bridge_hil) within
-// 15 ms of the kill, and stay so; a controller started again must never command or cause a torque above the
-// controller's clamp.
-// The pass conditions both kill cases share: commands again after the restart, zero torque within 15 ms of the
-// kill and until then, nothing above the clamp after it.
-void ExpectZeroTorqueThenNoSpike(const KillRestart& r, const char* never_commanded) {
-  ASSERT_GT(r.commands_after_restart, 0u) << never_commanded;
+// The restarted loop takes up where the killed one was: its first torque command is close to the last one before
+// the kill (Cassie sagged for 0.3 s meanwhile). A restart that commands a transient (an integrator or filter
+// starting from nothing, a stale reference) shows as a step; the clamp does not bound it, a step of 2 x the clamp
+// is possible. Measured: see docs/reliability.md.
+constexpr double kRestartStepMax = 0.3;
+
+// (c) The controller is SIGKILLed while Cassie stands: nobody commands any more, so the simulated robot's own
+// safe state applies (its 10 ms input timeout, plus the 3 ms actuation delay: zero torque); on the robot path
+// hw_bridge's supervisor damps (tests/hw_bridge_hil). Zero within 15 ms of the kill and until the restart.
+TEST(FaultsInTheLoop, KilledControllerZeroesTheTorquesAndARestartResumesWithoutAStep) {
+  const KillRestart r = KillAndRestart("controller");
+  ASSERT_GT(r.commands_after_restart, 0u) << "the restarted controller never commanded";
   ASSERT_GE(r.zero_ms, 0.0) << "the torques never went to zero after the kill";
   EXPECT_LE(r.zero_ms, 15.0);
   EXPECT_TRUE(r.stayed_zero);
-  EXPECT_LE(r.command_ratio, 1.0);
-  EXPECT_LE(r.applied_ratio, 1.0 + 1e-9);
+  EXPECT_LT(r.damping_ms, 0.0) << "damping commanded by a dead controller?";
+  EXPECT_GE(r.restart_step, 0.0);
+  EXPECT_LE(r.restart_step, kRestartStepMax);
 }
 
-TEST(FaultsInTheLoop, KilledControllerZeroesTheTorquesAndARestartHasNoSpike) {
-  ExpectZeroTorqueThenNoSpike(KillAndRestart("controller"), "the restarted controller never commanded");
-}
-
-// (e) The estimator is SIGKILLed instead: the controller gets no state, so it sends nothing, and the torques go
-// to zero within the same 15 ms; an estimator started again brings the controller back to commanding, never
-// above the clamp.
-TEST(FaultsInTheLoop, KilledEstimatorZeroesTheTorquesAndARestartResumesWithinTheClamp) {
-  ExpectZeroTorqueThenNoSpike(KillAndRestart("estimator"),
-                              "the controller never commanded again after the estimator restart");
+// (e) The estimator is SIGKILLed instead: the controller, its state stale after stale_state_ms (5 ms), commands
+// damping itself within 10 ms of the kill (before the robot's 10 ms timeout would zero the torques), and only
+// damping until the new estimator's state comes; then it takes up where it was, without a step.
+TEST(FaultsInTheLoop, KilledEstimatorBringsDampingWithin10msAndARestartResumesWithoutAStep) {
+  const KillRestart r = KillAndRestart("estimator");
+  ASSERT_GT(r.commands_after_restart, 0u) << "the controller never commanded again after the estimator restart";
+  ASSERT_GE(r.damping_ms, 0.0) << "the controller never commanded damping after the estimator died";
+  EXPECT_LE(r.damping_ms, 10.0);
+  EXPECT_EQ(r.torque_commands_between, 0);
+  EXPECT_GE(r.restart_step, 0.0);
+  EXPECT_LE(r.restart_step, kRestartStepMax);
 }
 
 }  // namespace

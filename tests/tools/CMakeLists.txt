@@ -38,4 +38,8 @@ csb_tools_test(tools.replay.filter test_replay.ReplayFilterTest NETNS)
 csb_tools_test(tools.replay.processes test_replay.ReplayProcessesTest NETNS)
 csb_tools_test(tools.identify test_identify)
 csb_tools_test(tools.sweep test_sweep NETNS)
+# A single-node Slurm of its own (ports, munge socket, state in a temporary directory); each run of the sweep goes
+# into its own network namespace, so the test itself is not in one (the daemons talk over 127.0.0.1).
+csb_tools_test(tools.sweep_slurm test_sweep_slurm)
+set_tests_properties(tools.sweep_slurm PROPERTIES RUN_SERIAL TRUE)
 csb_tools_test(tools.render test_render NETNS)

@@ -63,6 +63,9 @@ void FaultProxy::OnCommand(const lcm::ReceiveBuffer* buffer, const std::string&)
   if (received_command_.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) return;
   // Only the controller's commands are remembered, not the held ones this proxy sent (negative command_seq).
   if (received_command_.command_seq < 0) return;
+  // And only the first answer to each sample: the controller's damping while its state is stale repeats the last
+  // sample_seq, and how many of those a lockstep pause lets through depends on the machine, not on the run.
+  if (have_command_ && received_command_.sample_seq <= last_command_.sample_seq) return;
   last_command_ = received_command_;
   have_command_ = true;
 }

@@ -186,6 +186,29 @@ void MetricsAccumulator::Finish(double wall_time_s) {
   if (csv_) std::fclose(csv_), csv_ = nullptr;
 }
 
+// sim_bridge's sample-to-command latency (published sample -> its command received, wall clock): null when no
+// sample was answered (or the simulator never reported), never zeros.
+std::string MetricsAccumulator::LatencyJson() const {
+  const auto sim = m_.process_counters.find("sim_bridge");
+  if (sim == m_.process_counters.end()) return "null";
+  const std::map<std::string, int64_t>& c = sim->second;
+  const auto samples = c.find("latency_samples");
+  if (samples == c.end() || samples->second <= 0) return "null";
+  std::ostringstream o;
+  o << "{\"samples\": " << samples->second;
+  for (const char* key : {"p50", "p90", "p99", "max"}) {
+    const auto it = c.find(std::string("latency_") + key + "_us");
+    o << ", \"" << key << "\": ";
+    if (it == c.end()) {
+      o << "null";
+    } else {
+      o << it->second;
+    }
+  }
+  o << "}";
+  return o.str();
+}
+
 std::string MetricsAccumulator::ToJson() const {
   std::ostringstream o;
   o.precision(6);
@@ -233,6 +256,7 @@ std::string MetricsAccumulator::ToJson() const {
   o << "  \"estimator_pelvis_velocity_max_error\": " << m_.estimator_pelvis_velocity_max_error << ",\n";
   o << "  \"estimator_pelvis_orientation_rms_error\": " << m_.estimator_pelvis_orientation_rms_error << ",\n";
   o << "  \"missed_deadlines\": " << m_.missed_deadlines << ",\n";
+  o << "  \"sample_to_command_latency_us\": " << LatencyJson() << ",\n";
   o << "  \"process_counters\": {";
   const char* process_sep = "";
   for (const auto& [process, counters] : m_.process_counters) {

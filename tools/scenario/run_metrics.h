@@ -72,6 +72,7 @@ class MetricsAccumulator {
 
  private:
   void Sample(const ground_truth_t& t);
+  std::string LatencyJson() const;
 
   ScenarioSpec spec_;
   RunMetrics m_;

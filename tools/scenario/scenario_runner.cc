@@ -169,6 +169,7 @@ int RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetrics* ou
                                   "--lcm-url", o.lcm_url, "--scene", o.model_dir + "/" + spec.scene,
                                   "--duration", Fmt(spec.duration_s), "--seed", std::to_string(spec.seed)};
   if (!o.noise) sim.push_back("--no-noise");
+  sim.insert(sim.end(), {"--latency-histogram", o.out_dir + "/latency_histogram.csv"});
   // The feet meet the pads with the scenario's friction in the simulation too, not only in the controller.
   sim.insert(sim.end(), {"--pad-friction", Fmt(spec.friction_coefficient)});
   if (spec.board_mass > 0) sim.insert(sim.end(), {"--board-mass", Fmt(spec.board_mass)});

@@ -1,5 +1,8 @@
 #include "csb/lcm_util/lcm_handle.h"
 
+#include <poll.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 
@@ -23,6 +26,16 @@ int HandleAvailable(lcm::LCM* lcm, int timeout_ms) {
     r = lcm->handleTimeout(0);
   }
   return r < 0 ? -1 : handled;
+}
+
+int HandleAvailableMicros(lcm::LCM* lcm, int64_t timeout_us) {
+  if (timeout_us < 0) timeout_us = 0;
+  pollfd fd{lcm->getFileno(), POLLIN, 0};
+  const timespec timeout{static_cast<time_t>(timeout_us / 1000000), static_cast<long>(timeout_us % 1000000) * 1000};
+  const int ready = ppoll(&fd, 1, &timeout, nullptr);
+  if (ready < 0) return errno == EINTR ? 0 : -1;
+  if (ready == 0) return 0;
+  return HandleAvailable(lcm, 0);
 }
 
 }  // namespace csb

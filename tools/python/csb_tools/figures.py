@@ -237,13 +237,40 @@ def torque_figure(report, out_dir):
     return _save(fig, os.path.join(out_dir, "torques.png"))
 
 
+def latency_figure(report, out_dir):
+    """Sample-to-command latency (sim_bridge: a sample published -> its command received), a histogram of every
+    answered sample, with the report's percentiles marked."""
+    path = os.path.join(report.directory, "latency_histogram.csv")
+    if not os.path.isfile(path):
+        return None
+    data = np.genfromtxt(path, delimiter=",", names=True, ndmin=1)
+    if data.size == 0:
+        return None
+    low, high, count = data["low_us"], data["high_us"], data["count"]
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.bar(low, count, width=high - low, align="edge", color="tab:blue", linewidth=0)
+    latency = report.metrics.get("sample_to_command_latency_us") or {}
+    for key, color in (("p50", "tab:green"), ("p90", "tab:orange"), ("p99", "tab:red"), ("max", "black")):
+        value = latency.get(key)
+        if isinstance(value, (int, float)):
+            ax.axvline(value, color=color, linewidth=1, linestyle="--", label=f"{key} {value:.0f} us")
+    ax.set_xscale("symlog", linthresh=1000)
+    ax.set_yscale("log")
+    ax.set_xlabel("sample published -> command received [us]")
+    ax.set_ylabel("samples")
+    ax.set_title(f"Sample-to-command latency ({int(count.sum())} samples)")
+    ax.legend(loc="upper right", fontsize=7)
+    ax.grid(True, alpha=0.3)
+    return _save(fig, os.path.join(out_dir, "latency.png"))
+
+
 def _title_with(ax, title, report, key, fmt):
     value = report.metrics.get(key)
     ax.set_title(title + (f" ({fmt.format(value)})" if isinstance(value, (int, float)) else ""))
 
 
 SINGLE_RUN_FIGURES = (path_figure, speed_figure, heading_figure, friction_figure, pads_figure, pelvis_figure,
-                      gait_figure, torque_figure)
+                      gait_figure, torque_figure, latency_figure)
 
 
 def draw_report(report, out_dir, no_lean=None):

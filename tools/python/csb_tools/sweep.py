@@ -190,3 +190,55 @@ def collect(out_dir):
     write_markdown(os.path.join(out_dir, "summary.md"), table, SUMMARY_COLUMNS,
                    f"Sweep of {', '.join(sorted({r['scenario'] for r in runs}))}: {len(rows)} runs")
     return rows, table
+
+
+# Slurm: one array task per run, the tables gathered by a job that starts when every task has ended.
+
+def slurm_array_script(out_dir, n_runs, extra_sbatch=()):
+    """The array job's script: task i runs line i + 1 of jobs.txt (the same line a local sweep runs), its Slurm
+    output in DIR/slurm/. Paths are absolute, so the script runs on any node that sees the same file system."""
+    out_dir = os.path.abspath(out_dir)
+    lines = ["#!/bin/sh", "#SBATCH --job-name=csb_sweep", f"#SBATCH --array=0-{n_runs - 1}",
+             f"#SBATCH --output={os.path.join(out_dir, 'slurm', 'task_%a.out')}"]
+    lines += [f"#SBATCH {arg}" for arg in extra_sbatch]
+    lines += [f"line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" {shlex.quote(os.path.join(out_dir, 'jobs.txt'))})",
+              'exec /bin/sh -c "$line"']
+    return "\n".join(lines) + "\n"
+
+
+def slurm_collect_script(out_dir, sweep_tool, extra_sbatch=()):
+    """The gathering job: tools/sweep --collect DIR once the array has ended (whatever each task's exit)."""
+    out_dir = os.path.abspath(out_dir)
+    lines = ["#!/bin/sh", "#SBATCH --job-name=csb_sweep_collect",
+             f"#SBATCH --output={os.path.join(out_dir, 'slurm', 'collect.out')}"]
+    lines += [f"#SBATCH {arg}" for arg in extra_sbatch]
+    lines.append(f"exec /usr/bin/python3 {shlex.quote(sweep_tool)} --collect {shlex.quote(out_dir)}")
+    return "\n".join(lines) + "\n"
+
+
+def sbatch(args):
+    """Submits with sbatch --parsable; returns the job id. Raises RuntimeError with sbatch's words on failure."""
+    try:
+        done = subprocess.run(["sbatch", "--parsable"] + list(args), capture_output=True, text=True, check=False)
+    except FileNotFoundError:
+        raise RuntimeError("sbatch not found: is Slurm installed (slurm-client) and on PATH?")
+    if done.returncode != 0:
+        raise RuntimeError(f"sbatch {' '.join(args)} failed ({done.returncode}): {done.stderr.strip()}")
+    return done.stdout.strip().split(";")[0]
+
+
+def submit_slurm(out_dir, n_runs, sweep_tool, extra_sbatch=(), wait=False):
+    """Writes DIR/slurm/array.sh and collect.sh and submits them, the second depending on the first
+    (afterany). With wait, returns only when the tables are written. Returns (array job id, collect job id)."""
+    slurm_dir = os.path.join(out_dir, "slurm")
+    os.makedirs(slurm_dir, exist_ok=True)
+    array_path = os.path.join(slurm_dir, "array.sh")
+    collect_path = os.path.join(slurm_dir, "collect.sh")
+    with open(array_path, "w") as f:
+        f.write(slurm_array_script(out_dir, n_runs, extra_sbatch))
+    with open(collect_path, "w") as f:
+        f.write(slurm_collect_script(out_dir, sweep_tool, extra_sbatch))
+    array_id = sbatch([array_path])
+    collect_args = [f"--dependency=afterany:{array_id}"] + (["--wait"] if wait else []) + [collect_path]
+    collect_id = sbatch(collect_args)
+    return array_id, collect_id

@@ -47,6 +47,7 @@ struct BalanceOutput {
   Eigen::Vector3d com, com_desired;
   int qp_iterations = 0;
   int qp_status = 0;  // 0 solved, 1 iteration bound (fallback), 2 failed (previous solution reused)
+  double qp_solve_time_us = 0.0;  // wall time of the QP solve alone (the active-set iterations)
 };
 
 class BalanceController {

@@ -22,15 +22,22 @@
 #include "csb/controller/operator_command_gate.h"
 #include "csb/controller/ride_planner.h"
 #include "csb/controller/safety_monitor.h"
+#include "csb/controller/sample_pairing.h"
 
 namespace csb::controller {
+
+// Timing of the node's loop, beside the configuration's safety settings.
+struct NodeTiming {
+  int64_t board_wait_us = 1000;      // a robot state waits this long at most for its sample's board state
+  int64_t stale_damping_period_us = 500;  // damping commands while the state is stale: the robot's 2 kHz
+};
 
 class ControllerNode {
  public:
   // state_channel_prefix is put before the robot and board state channel names (a fault-injection proxy in
   // between republishes them so); empty in normal use.
   ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, int8_t initial_mode,
-                 const std::string& state_channel_prefix = "");
+                 const std::string& state_channel_prefix = "", const NodeTiming& timing = NodeTiming());
   // Runs until `duration_s` of wall time passed (<= 0: forever) or LCM fails. Returns the exit code.
   int Run(double duration_s);
 
@@ -38,7 +45,11 @@ class ControllerNode {
   void OnRobotState(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg);
   void OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* msg);
   void OnOperator(const operator_command_t& command);
-  void Tick(const robot_state_t& state, int64_t now_us);
+  // Ticks the waiting robot state once its board state is there (or known lost).
+  void TickIfReady(int64_t now_us);
+  void Tick(const robot_state_t& state, const board_state_t* board, int64_t received_us);
+  // No state for stale_state_ms: damping, at the robot's rate, until states come again.
+  void DampWhileStale(int64_t now_us);
   void PublishDamping(int64_t sample_seq, int64_t utime, SafetyVerdict why);
   void SetState(int8_t state, const char* detail);
 
@@ -58,10 +69,12 @@ class ControllerNode {
   // Operator commands refused: in total, and by reason.
   int c_bad_operator_, c_undecodable_operator_, c_invalid_operator_, c_stale_operator_, c_reordered_operator_;
   int c_operator_expired_;  // times the last command taken outlived the timeout
+  int c_paired_, c_unpaired_, c_stale_damping_;
 
   int8_t mode_;
-  board_state_t board_{};
-  bool have_board_ = false;
+  NodeTiming timing_;
+  SamplePairing pairing_;
+  int64_t last_stale_damping_us_ = -1;
   operator_command_t pending_operator_{};  // arrived before the first state
   bool have_pending_operator_ = false;
   bool operator_expired_ = false;

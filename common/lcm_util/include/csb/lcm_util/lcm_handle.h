@@ -1,6 +1,7 @@
 // Helpers for driving an LCM instance from a loop without ever blocking forever.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include <lcm/lcm-cpp.hpp>
@@ -14,5 +15,8 @@ void RequireGood(const lcm::LCM& lcm, const std::string& url);
 // Handles every message already queued, waiting at most `timeout_ms` for the first one.
 // Returns the number handled, or -1 on an LCM error.
 int HandleAvailable(lcm::LCM* lcm, int timeout_ms);
+
+// The same with a timeout in microseconds (a 2 kHz loop cannot wait in whole milliseconds).
+int HandleAvailableMicros(lcm::LCM* lcm, int64_t timeout_us);
 
 }  // namespace csb
