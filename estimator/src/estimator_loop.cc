@@ -50,8 +50,10 @@ void EstimatorLoop::OnBoardSensors(const lcm::ReceiveBuffer* buffer, const std::
 
 void EstimatorLoop::OnRobotOutput(const lcm::ReceiveBuffer* buffer, const std::string&) {
   if (!pipeline_.OnRobotBytes(buffer->data, static_cast<int>(buffer->data_size), WallSeconds())) return;
-  if (robot_publisher_.Publish(pipeline_.robot_out()) < 0) ++publish_errors_;
+  // The board state first: when its robot state (which the controller ticks on) arrives, the board state of the
+  // same sample is already there, whatever the transport and however this process is scheduled between the two.
   if (board_publisher_.Publish(pipeline_.board_out()) < 0) ++publish_errors_;
+  if (robot_publisher_.Publish(pipeline_.robot_out()) < 0) ++publish_errors_;
 }
 
 void EstimatorLoop::UpdateStatus(int64_t now_us) {

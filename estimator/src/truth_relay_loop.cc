@@ -50,8 +50,8 @@ void TruthRelayLoop::OnTruth(const ground_truth_t& truth) {
   }
   last_truth_us_ = MonotonicMicros();
   status_.Increment(relayed_counter_);
+  board_publisher_.Publish(board_out_);  // the board state first, as the estimator loop does
   robot_publisher_.Publish(robot_out_);
-  board_publisher_.Publish(board_out_);
 }
 
 }  // namespace csb::estimator
