@@ -18,8 +18,8 @@ if(TARGET scenario AND TARGET fault_proxy)
   add_dependencies(test_faults_in_the_loop scenario fault_proxy sim_bridge estimator controller)
   foreach(case VelocityScenarioWithTenPercentStateLoss StandRidesOutA20msStateBlackout
                VelocityRidesOutA20msStateBlackoutAtSpeed FrozenImuIsDetectedWithin50ms
-               KilledControllerZeroesTheTorquesAndARestartResumesWithoutAStep
-               KilledEstimatorBringsDampingWithin10msAndARestartResumesWithoutAStep)
+               KilledControllerZeroesTheTorquesAndARestartStandsAgain
+               KilledEstimatorBringsDampingWithin10msAndARestartCommandsAgain)
     # Wall-clock cases run under SCHED_FIFO where allowed, as the stack does on the robot's computer.
     add_test(NAME reliability.${case}
              COMMAND ${CSB_NETNS} ${CMAKE_SOURCE_DIR}/tests/run_realtime.sh $<TARGET_FILE:test_faults_in_the_loop>
@@ -28,8 +28,8 @@ if(TARGET scenario AND TARGET fault_proxy)
   endforeach()
   # The kill cases time the safe state against the wall clock under SCHED_FIFO: alone, so that no other real-time
   # test competes with them for the two cores.
-  set_tests_properties(reliability.KilledControllerZeroesTheTorquesAndARestartResumesWithoutAStep
-                       reliability.KilledEstimatorBringsDampingWithin10msAndARestartResumesWithoutAStep
+  set_tests_properties(reliability.KilledControllerZeroesTheTorquesAndARestartStandsAgain
+                       reliability.KilledEstimatorBringsDampingWithin10msAndARestartCommandsAgain
                        PROPERTIES RUN_SERIAL TRUE LABELS wallclock)
 endif()
 

@@ -163,6 +163,12 @@ int RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetrics* ou
   if (!o.snakeboard_params.empty()) ctl.insert(ctl.end(), {"--snakeboard-params", o.snakeboard_params});
   helpers.push_back(std::make_unique<ChildProcess>(ctl, o.out_dir + "/controller.log"));
   usleep(300000);  // let the subscribers join the group before the first sample
+  // And the estimator and the controller ready (their first heartbeat): a first sample that nobody answers is
+  // resent, and how often depends on how fast the processes start, which a lockstep run must not.
+  const int64_t ready_by = MonotonicMicros() + 20'000'000;
+  while (MonotonicMicros() < ready_by && (metrics.metrics().process_counters.count("controller") == 0 ||
+                                          metrics.metrics().process_counters.count("estimator") == 0))
+    HandleAvailable(&lcm, 10);
   op.PublishFor(0.0);
 
   std::vector<std::string> sim = {o.build_dir + "/sim_bridge/sim_bridge", o.realtime ? "--realtime" : "--lockstep",
