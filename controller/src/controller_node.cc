@@ -8,6 +8,12 @@
 #include <csb/lcm_util/lcm_handle.h>
 
 namespace csb::controller {
+namespace {
+
+// A sample count this far behind the newest is a restarted robot side (hw_bridge or sim_bridge), not a repeat.
+constexpr int64_t kRestartedCountGap = 2000;
+
+}  // namespace
 
 ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, int8_t initial_mode,
                                const std::string& state_channel_prefix, const NodeTiming& timing)
@@ -41,6 +47,7 @@ ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, in
   c_paired_ = status_.AddCounter("ticks_with_board_of_same_sample");
   c_unpaired_ = status_.AddCounter("ticks_without_board_of_same_sample");
   c_stale_damping_ = status_.AddCounter("stale_state_damping_commands");
+  c_repeated_states_ = status_.AddCounter("robot_states_repeated");
   lcm_->subscribe(state_channel_prefix + channel::kRobotState, &ControllerNode::OnRobotState, this);
   lcm_->subscribe(state_channel_prefix + channel::kBoardState, &ControllerNode::OnBoardState, this);
   state_.q.setZero();
@@ -82,6 +89,14 @@ void ControllerNode::OnOperator(const operator_command_t& command) {
 
 void ControllerNode::OnRobotState(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg) {
   const int64_t now = MonotonicMicros();
+  // A sample already ticked (a lockstep simulator resends a sample nobody answered in time, and the estimator
+  // restamps its last estimate for it) is not ticked again: the ride planner's filters would take one step more
+  // than the simulation did. Far older means the robot side restarted its count, which starts afresh.
+  const int64_t newest = pairing_.waiting() ? pairing_.waiting_seq() : last_sample_seq_;
+  if (newest >= 0 && msg->sample_seq <= newest && msg->sample_seq > newest - kRestartedCountGap) {
+    status_.Increment(c_repeated_states_);
+    return;
+  }
   if (pairing_.waiting()) {  // the next sample came first: the waiting one's board state is lost
     const board_state_t* board = nullptr;
     const robot_state_t& waiting = pairing_.Take(&board);

@@ -47,7 +47,8 @@ if(TARGET csb_controller)
     CSB_FUZZ_CORPUS="${CMAKE_SOURCE_DIR}/tests/fuzz/corpus")
   foreach(case OperatorCommandsWithImpossibleCountsAreCountedNotDecoded
                MalformedStaleAndReorderedOperatorCommandsAreCounted
-               CommandsDoNotDependOnWhetherTheBoardStateCameFirst StaleStateIsAnsweredWithDampingCommands)
+               CommandsDoNotDependOnWhetherTheBoardStateCameFirst StaleStateIsAnsweredWithDampingCommands
+               ASampleIsTickedOnceHoweverOftenItComes)
     add_test(NAME controller.node.${case}
              COMMAND ${CSB_NETNS} $<TARGET_FILE:test_controller_node> --gtest_filter=ControllerNodeTest.${case})
     set_tests_properties(controller.node.${case} PROPERTIES TIMEOUT 60)

@@ -235,5 +235,28 @@ TEST_F(ControllerNodeTest, StaleStateIsAnsweredWithDampingCommands) {
   EXPECT_GE(Counter("stale_state_damping_commands"), damping);
 }
 
+// A lockstep simulator resends a sample nobody answered within 200 ms, and the estimator restamps its estimate for
+// it: the controller must not tick that sample twice (its ride planner would step once more than the simulation,
+// and the run would depend on the machine's speed). A count far behind is a restarted robot side: ticked.
+TEST_F(ControllerNodeTest, ASampleIsTickedOnceHoweverOftenItComes) {
+  ASSERT_TRUE(lcm_.good() && probe_.good());
+  std::vector<motor_command_t> commands;
+  CheckedSubscription<motor_command_t> sub(&probe_, channel::kMotorCommand,
+                                           [&commands](const motor_command_t& c) { commands.push_back(c); });
+  ControllerNode node(&lcm_, config_, operator_command_t::MODE_STAND);
+  for (int64_t seq : {5000, 5001, 5001, 5000, 10}) {  // a repeat, an older one, then a restarted count
+    const board_state_t board = BoardStateOf(seq);
+    const robot_state_t robot = StandingState(seq);
+    probe_.publish(channel::kBoardState, &board);
+    probe_.publish(channel::kRobotState, &robot);
+  }
+  RunNode(&node);
+  std::vector<int64_t> answered;
+  for (const auto& c : commands)
+    if (c.mode == motor_command_t::MODE_TORQUE) answered.push_back(c.sample_seq);
+  EXPECT_EQ(answered, (std::vector<int64_t>{5000, 5001, 10}));
+  EXPECT_EQ(Counter("robot_states_repeated"), 2);
+}
+
 }  // namespace
 }  // namespace csb::controller

@@ -69,7 +69,7 @@ class ControllerNode {
   // Operator commands refused: in total, and by reason.
   int c_bad_operator_, c_undecodable_operator_, c_invalid_operator_, c_stale_operator_, c_reordered_operator_;
   int c_operator_expired_;  // times the last command taken outlived the timeout
-  int c_paired_, c_unpaired_, c_stale_damping_;
+  int c_paired_, c_unpaired_, c_stale_damping_, c_repeated_states_;
 
   int8_t mode_;
   NodeTiming timing_;

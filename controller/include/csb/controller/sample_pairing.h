@@ -31,6 +31,7 @@ class SamplePairing {
   const robot_state_t& Take(const board_state_t** board);
 
   bool waiting() const { return waiting_; }
+  int64_t waiting_seq() const { return robot_.sample_seq; }  // of the waiting robot state
   int64_t robot_arrival_us() const { return robot_arrival_us_; }  // wall time the waiting robot state arrived
   int64_t paired() const { return paired_; }      // ticked with the board state of the same sample
   int64_t unpaired() const { return unpaired_; }  // ticked with an older one (lost, late, or none yet)
