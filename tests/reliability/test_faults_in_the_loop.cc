@@ -111,6 +111,24 @@ TEST(FaultsInTheLoop, VelocityRidesOutA20msStateBlackoutAtSpeed) {
   EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.05);
 }
 
+// (f) A constant gyro bias of 0.05 rad/s about the pelvis's yaw axis on every robot output, while standing in
+// lockstep: the estimator's pelvis filter estimates the bias and holds the yaw by the feet's heading on the pads,
+// so Cassie stands within the standing bounds and the estimated orientation stays within a milliradian of the
+// truth. Measured (lockstep, deterministic): pelvis height error 0.0258 m, board 1.19 mm, orientation RMS error
+// 0.29 mrad; bounds at about 2-3 x those.
+TEST(FaultsInTheLoop, StandWithAYawGyroBiasStaysWithinTheStandingBounds) {
+  const ScenarioRun run =
+      RunScenario("stand", {"--duration", "10", "--fault-proxy", "--gyro-bias 0,0,0.05"});
+  ASSERT_TRUE(run.metrics);
+  EXPECT_EQ(run.proxy["faulty_received"].as<int>(), 40002);  // both state channels, 2 kHz, 10 s
+  const YAML::Node& m = run.metrics;
+  EXPECT_FALSE(m["fell"].as<bool>());
+  EXPECT_NEAR(m["time"].as<double>(), 10.0, 0.02);
+  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.05);
+  EXPECT_LT(m["board_displacement_max"].as<double>(), 0.003);
+  EXPECT_LT(m["estimator_pelvis_orientation_rms_error"].as<double>(), 0.001);
+}
+
 // (d) The IMU freezes (good flag on, readings repeated) at 4 s while Cassie stands with sensor noise on: the
 // estimator reports it within 50 ms of message time.
 TEST(FaultsInTheLoop, FrozenImuIsDetectedWithin50ms) {
