@@ -92,8 +92,16 @@ void ControllerNode::OnRobotState(const lcm::ReceiveBuffer*, const std::string&,
   // A sample already ticked (a lockstep simulator resends a sample nobody answered in time, and the estimator
   // restamps its last estimate for it) is not ticked again: the ride planner's filters would take one step more
   // than the simulation did. Far older means the robot side restarted its count, which starts afresh.
-  const int64_t newest = pairing_.waiting() ? pairing_.waiting_seq() : last_sample_seq_;
-  if (newest >= 0 && msg->sample_seq <= newest && msg->sample_seq > newest - kRestartedCountGap) {
+  if (pairing_.waiting() && msg->sample_seq == pairing_.waiting_seq()) {
+    // The waiting sample again: nobody got its answer, and its board state is not coming; it is ticked now.
+    status_.Increment(c_repeated_states_);
+    const board_state_t* board = nullptr;
+    const robot_state_t& waiting = pairing_.Take(&board);
+    Tick(waiting, board, pairing_.robot_arrival_us());
+    return;
+  }
+  if (last_sample_seq_ >= 0 && msg->sample_seq <= last_sample_seq_ &&
+      msg->sample_seq > last_sample_seq_ - kRestartedCountGap) {
     status_.Increment(c_repeated_states_);
     return;
   }

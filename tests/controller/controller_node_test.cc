@@ -11,6 +11,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <atomic>
 #include <thread>
 #include <vector>
 
@@ -200,15 +201,18 @@ TEST_F(ControllerNodeTest, StaleStateIsAnsweredWithDampingCommands) {
     commands.emplace_back(MonotonicMicros(), c);
   });
   ControllerNode node(&lcm_, config_, operator_command_t::MODE_STAND);
-  std::thread loop([&node] { EXPECT_EQ(node.Run(0.3), 0); });
+  std::atomic<bool> done{false};
+  std::thread loop([&node, &done] {
+    EXPECT_EQ(node.Run(1.0), 0);
+    done = true;
+  });
   usleep(50'000);
   const robot_state_t robot = StandingState(7);
   const board_state_t board = BoardStateOf(7);
   probe_.publish(channel::kBoardState, &board);
   const int64_t published_us = MonotonicMicros();
   probe_.publish(channel::kRobotState, &robot);
-  const int64_t end = MonotonicMicros() + 200'000;
-  while (MonotonicMicros() < end) HandleAvailable(&probe_, 1);
+  while (!done) HandleAvailable(&probe_, 1);
   loop.join();
   for (int i = 0; i < 20; ++i) HandleAvailable(&probe_, 5);
 
@@ -228,8 +232,9 @@ TEST_F(ControllerNodeTest, StaleStateIsAnsweredWithDampingCommands) {
   }
   ASSERT_GE(commands.size(), 2u);
   EXPECT_GE(1e-3 * static_cast<double>(commands[1].first - published_us), config_.safety.stale_state_ms);
-  // About 0.2 s of stale state at 2 kHz is 400 commands; a loaded machine delivers fewer, never as few as 50.
-  EXPECT_GE(damping, 50);
+  // About 0.9 s of stale state at 2 kHz is 1 800 commands; a machine loaded 20-fold (as the shared build machine
+  // was) wakes the loop far less often, but still many times: silence gives none.
+  EXPECT_GE(damping, 20);
   ASSERT_FALSE(status_.counter_name.empty()) << "no status from the controller";
   // Its last status, at the end of its run, counts them too (loopback multicast may drop a few on a busy machine).
   EXPECT_GE(Counter("stale_state_damping_commands"), damping);
