@@ -159,7 +159,9 @@ int SimLoop::RunLockstep() {
   int64_t last_send_us = last_progress_us;
   PublishSample();
   while (sim_->step_count() < total_steps) {
-    if (HandleAvailable(lcm_, 5) < 0) {
+    // A bounded batch: a stream of commands for other samples (a controller damping on a stale state) must not
+    // keep the loop from resending the sample nobody answered, nor from giving up.
+    if (HandleAvailable(lcm_, 5, 64) < 0) {
       std::fprintf(stderr, "sim_bridge: LCM error\n");
       return 3;
     }

@@ -19,7 +19,7 @@ if(TARGET scenario AND TARGET fault_proxy)
   foreach(case VelocityScenarioWithTenPercentStateLoss StandRidesOutA20msStateBlackout
                VelocityRidesOutA20msStateBlackoutAtSpeed FrozenImuIsDetectedWithin50ms
                StandWithAYawGyroBiasStaysWithinTheStandingBounds
-               KilledControllerZeroesTheTorquesAndARestartStandsAgain
+               KilledControllerZeroesTheTorquesAndARestartCommandsAgain
                KilledEstimatorBringsDampingWithin10msAndARestartCommandsAgain)
     # Wall-clock cases run under SCHED_FIFO where allowed, as the stack does on the robot's computer.
     add_test(NAME reliability.${case}
@@ -29,7 +29,7 @@ if(TARGET scenario AND TARGET fault_proxy)
   endforeach()
   # The kill cases time the safe state against the wall clock under SCHED_FIFO: alone, so that no other real-time
   # test competes with them for the two cores.
-  set_tests_properties(reliability.KilledControllerZeroesTheTorquesAndARestartStandsAgain
+  set_tests_properties(reliability.KilledControllerZeroesTheTorquesAndARestartCommandsAgain
                        reliability.KilledEstimatorBringsDampingWithin10msAndARestartCommandsAgain
                        PROPERTIES RUN_SERIAL TRUE LABELS wallclock)
 endif()

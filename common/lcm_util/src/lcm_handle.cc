@@ -18,11 +18,12 @@ void RequireGood(const lcm::LCM& lcm, const std::string& url) {
   }
 }
 
-int HandleAvailable(lcm::LCM* lcm, int timeout_ms) {
+int HandleAvailable(lcm::LCM* lcm, int timeout_ms, int max_messages) {
   int handled = 0;
   int r = lcm->handleTimeout(timeout_ms);
   while (r > 0) {
     ++handled;
+    if (max_messages >= 0 && handled >= max_messages) break;
     r = lcm->handleTimeout(0);
   }
   return r < 0 ? -1 : handled;
