@@ -15,7 +15,7 @@ bool IsReportFile(const fs::path& p) {
   static const std::set<std::string> names = {
       "metrics.json", "timeseries.csv", "controller.yaml", "fault_proxy.json", "run.lcmlog", "plot.log",
       "sim_bridge.log", "controller.log", "estimator.log", "fault_proxy.log", "lcm-logger.log", "scene.xml",
-      "path.csv"};
+      "path.csv", "latency_histogram.csv"};
   static const std::set<std::string> figure_extensions = {".png", ".pdf", ".svg"};
   return names.count(p.filename().string()) > 0 || figure_extensions.count(p.extension().string()) > 0;
 }

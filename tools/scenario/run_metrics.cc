@@ -258,6 +258,29 @@ void MetricsAccumulator::SamplePath(double time, double x, double y) {
   if (m_.goal_time_s < 0 && near_end && d <= kGoalRadius) m_.goal_time_s = time;
 }
 
+// sim_bridge's sample-to-command latency (published sample -> its command received, wall clock): null when no
+// sample was answered (or the simulator never reported), never zeros.
+std::string MetricsAccumulator::LatencyJson() const {
+  const auto sim = m_.process_counters.find("sim_bridge");
+  if (sim == m_.process_counters.end()) return "null";
+  const std::map<std::string, int64_t>& c = sim->second;
+  const auto samples = c.find("latency_samples");
+  if (samples == c.end() || samples->second <= 0) return "null";
+  std::ostringstream o;
+  o << "{\"samples\": " << samples->second;
+  for (const char* key : {"p50", "p90", "p99", "max"}) {
+    const auto it = c.find(std::string("latency_") + key + "_us");
+    o << ", \"" << key << "\": ";
+    if (it == c.end()) {
+      o << "null";
+    } else {
+      o << it->second;
+    }
+  }
+  o << "}";
+  return o.str();
+}
+
 std::string MetricsAccumulator::ToJson() const {
   std::ostringstream o;
   o.precision(6);
@@ -319,6 +342,7 @@ std::string MetricsAccumulator::ToJson() const {
   field("realtime_overruns", m_.realtime_overruns);
   field("missed_deadlines", m_.missed_deadlines);
   field("simulated_steps", m_.simulated_steps);
+  o << "  \"sample_to_command_latency_us\": " << LatencyJson() << ",\n";
   // Path metrics: null without a path, or when the run never came near its end.
   auto number_or_null = [&o](bool valid, double v) {
     if (valid) o << v; else o << "null";

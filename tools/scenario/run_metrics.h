@@ -94,6 +94,7 @@ class MetricsAccumulator {
   void FinishSpeedWindow();
   void SamplePath(double time, double x, double y);
   static constexpr double kGoalRadius = 0.3;  // m: the goal is reached this close to the path's end
+  std::string LatencyJson() const;
 
   ScenarioSpec spec_;
   RunMetrics m_;

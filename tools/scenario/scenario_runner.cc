@@ -165,6 +165,7 @@ std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOpt
                                   "--lcm-url", o.lcm_url, "--scene", scene,
                                   "--duration", Fmt(spec.duration_s), "--seed", std::to_string(spec.seed)};
   if (!o.noise) sim.push_back("--no-noise");
+  sim.insert(sim.end(), {"--latency-histogram", o.out_dir + "/latency_histogram.csv"});
   // The feet meet the pads with the scenario's friction in the simulation too, not only in the controller.
   sim.insert(sim.end(), {"--pad-friction", Fmt(spec.friction_coefficient)});
   if (spec.board_mass > 0) sim.insert(sim.end(), {"--board-mass", Fmt(spec.board_mass)});
@@ -266,6 +267,18 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetr
 
   std::vector<RunProcess> helpers = StartHelpers(spec, o, controller_config);
   usleep(300000);  // let the subscribers join the group before the first sample
+  // And the estimator and the controller ready (their first heartbeat): a first sample that nobody answers is
+  // resent, and how often depends on how fast the processes start, which a lockstep run must not.
+  const int64_t ready_by = MonotonicMicros() + 20'000'000;
+  while (MonotonicMicros() < ready_by && (metrics.metrics().process_counters.count("controller") == 0 ||
+                                          metrics.metrics().process_counters.count("estimator") == 0)) {
+    HandleAvailable(&lcm, 10);
+    int early_rc = 0;
+    if (const RunProcess* stopped = FirstStopped(helpers, &early_rc)) {
+      StopAll(helpers);
+      return ReportFailure(*stopped, early_rc);
+    }
+  }
   int rc = 0;
   // A helper that refused its arguments has stopped by now: said at once, not after sim_bridge's give-up time.
   if (const RunProcess* stopped = FirstStopped(helpers, &rc)) {
