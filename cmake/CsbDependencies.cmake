@@ -15,6 +15,10 @@ csb_require(Ceres_FOUND "Ceres Solver" "libceres-dev")
 find_package(mujoco 2.2 QUIET)
 csb_require(mujoco_FOUND "MuJoCo 2.2" "libmujoco-dev")
 
+# GLFW: the OpenGL window of sim_bridge --viewer and the context of tools/render.
+find_package(glfw3 3.3 QUIET)
+csb_require(glfw3_FOUND "GLFW 3" "libglfw3-dev")
+
 find_package(urdfdom QUIET)
 csb_require(urdfdom_FOUND "urdfdom" "liburdfdom-dev")
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string_view>
 
+#include <csb/geometry.h>
+
 #include "initial_pose.h"
 
 namespace csb {
@@ -23,8 +25,6 @@ int SiteSensorAdr(const mjModel* m, mjtSensor type, int site) {
 }
 
 double YawOfXAxis(const mjtNum* xmat) { return std::atan2(xmat[3], xmat[0]); }
-
-double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 bool ResolveIndex(const mjModel* m, SimIndex* ix, std::string* error) {
   std::string missing;
@@ -98,23 +98,17 @@ bool ResolveIndex(const mjModel* m, SimIndex* ix, std::string* error) {
 }  // namespace
 
 std::unique_ptr<CassieBoardSim> CassieBoardSim::Load(const std::string& scene_path, std::string* error) {
-  char load_error[1024] = "";
-  MjModelPtr model(mj_loadXML(scene_path.c_str(), nullptr, load_error, sizeof(load_error)));
-  if (!model) {
-    *error = "cannot load scene '" + scene_path + "': " + load_error;
+  MjModelAndData mj = LoadMjModelAndData(scene_path, error);
+  if (!mj) {
+    *error = "scene: " + *error;
     return nullptr;
   }
   SimIndex index;
-  if (!ResolveIndex(model.get(), &index, error)) {
+  if (!ResolveIndex(mj.model.get(), &index, error)) {
     *error = "scene '" + scene_path + "': " + *error;
     return nullptr;
   }
-  MjDataPtr data(mj_makeData(model.get()));
-  if (!data) {
-    *error = "cannot allocate simulation data for '" + scene_path + "'";
-    return nullptr;
-  }
-  return std::unique_ptr<CassieBoardSim>(new CassieBoardSim(std::move(model), std::move(data), index));
+  return std::unique_ptr<CassieBoardSim>(new CassieBoardSim(std::move(mj.model), std::move(mj.data), index));
 }
 
 CassieBoardSim::CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex& index)

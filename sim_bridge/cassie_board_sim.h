@@ -12,20 +12,12 @@
 #include <csb/board_sensors_t.hpp>
 #include <csb/cassie_joints.h>
 #include <csb/ground_truth_t.hpp>
+#include <csb/mujoco/mujoco_handles.h>
 #include <csb/robot_output_t.hpp>
 
 #include "model_variation.h"
 
 namespace csb {
-
-struct MjModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct MjDataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
-using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 
 // Indices into the MuJoCo model, resolved once at load.
 struct SimIndex {

@@ -9,14 +9,10 @@
 #include <vector>
 
 #include "csb/cassie_joints.h"
+#include "csb/mujoco/mujoco_handles.h"
 
 namespace csb {
 namespace {
-
-struct MjDataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using DataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 
 // Model elements the solve relies on (names written in models/cassie.xml and models/snakeboard.xml).
 constexpr const char* kKeyframe = "stand";
@@ -192,7 +188,7 @@ void PlaceBoardOnGround(const mjModel* m, mjData* d, const SceneIndex& ix) {
 class StandingResiduals {
  public:
   StandingResiduals(const mjModel* m, const SceneIndex& ix, const mjtNum* start_qpos, double keyframe_weight)
-      : m_(m), ix_(ix), start_(start_qpos, start_qpos + m->nq), weight_(keyframe_weight), data_(mj_makeData(m)),
+      : m_(m), ix_(ix), start_(start_qpos, start_qpos + m->nq), weight_(keyframe_weight), data_(MakeMjData(m)),
         qvel_(m->nv, 0.0) {}
 
   int NumResiduals() const { return 3 * static_cast<int>(ix_.loops.size()) + 2 * kNumContactPoints + NumFree(); }
@@ -227,7 +223,7 @@ class StandingResiduals {
   const SceneIndex& ix_;
   std::vector<mjtNum> start_;
   double weight_;
-  DataPtr data_;
+  MjDataPtr data_;
   mutable std::vector<mjtNum> qvel_;
 };
 

@@ -1,4 +1,5 @@
 // sim_bridge: Cassie on the snakeboard in MuJoCo, speaking the robot's messages over LCM.
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,30 @@
 #include "cassie_board_sim.h"
 #include "sim_config.h"
 #include "sim_loop.h"
+#include "viewer.h"
+
+namespace {
+
+std::string Number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+// A finite number in [lo, hi], with the bounds written as a person would (CLI11's PositiveNumber prints 1e-308).
+CLI::Validator FiniteIn(double lo, double hi) {
+  const std::string range = Number(lo) + " to " + Number(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v < lo || v > hi)
+          return "must be a number from " + range + ", got '" + text + "'";
+        return std::string();
+      },
+      "[" + range + "]");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"sim_bridge: MuJoCo simulation of Cassie on the snakeboard over LCM"};
@@ -26,27 +51,39 @@ int main(int argc, char** argv) {
   app.add_option("--scene", scene, "MJCF scene file")->check(CLI::ExistingFile);
   app.add_option("--config", config, "sensor model YAML")->check(CLI::ExistingFile);
   app.add_option("--lcm-url", url, "LCM URL");
-  app.add_flag("--lockstep", options.lockstep, "one step per received command (default)");
-  app.add_flag("--realtime", realtime, "2 kHz wall clock, robot-like command timeout");
-  app.add_option("--duration", options.duration_s, "simulated seconds")->check(CLI::PositiveNumber);
+  auto* lockstep_flag = app.add_flag("--lockstep", options.lockstep, "one step per received command (default)");
+  app.add_flag("--realtime", realtime, "2 kHz wall clock, robot-like command timeout")->excludes(lockstep_flag);
+  app.add_option("--duration", options.duration_s, "simulated seconds")->check(FiniteIn(0.001, 1e6));
   app.add_option("--seed", options.seed, "sensor noise seed");
   app.add_flag("--no-noise", no_noise, "exact sensors, no torque delay");
-  app.add_option("--push", push, "pelvis push: START_S,DURATION_S,FX,FY,FZ (world N)")->delimiter(',')->expected(5);
+  app.add_option("--push", push, "pelvis push: START_S,DURATION_S,FX,FY,FZ (world N)")
+      ->delimiter(',')
+      ->expected(5)
+      ->check(FiniteIn(-1e4, 1e6));
   app.add_option("--initial-speed", initial_speed, "initial speed of robot and board along the board axis (m/s)")
-      ->check(CLI::Range(-2.0, 2.0));
+      ->check(FiniteIn(-2.0, 2.0));
   app.add_option("--give-up", options.lockstep_give_up_s, "lockstep: exit when no command comes for this long (s)")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteIn(0.1, 3600.0));
   csb::ModelVariation variation;
   app.add_option("--pad-friction", variation.pad_friction, "friction of the feet on the pads (scene: 1.0)")
-      ->check(CLI::Range(0.01, 3.0));
+      ->check(FiniteIn(0.01, 3.0));
   app.add_option("--board-mass", variation.board_mass, "mass of the board with pads and wheels, kg (scene: 3.3)")
-      ->check(CLI::Range(0.1, 50.0));
-  app.add_flag("--viewer", viewer, "open the MuJoCo window (needs a display)");
-  CLI11_PARSE(app, argc, argv);
+      ->check(FiniteIn(0.1, 50.0));
+  app.add_flag("--viewer", viewer, "show the simulation live in MuJoCo's window (needs a display)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help is 0; every bad flag or missing file is a configuration error
+  }
   if (realtime) options.lockstep = false;
-  if (viewer) {
-    std::fprintf(stderr, "sim_bridge: --viewer: this build has no viewer; use tools/render on a log instead\n");
-    return 2;
+  if (!push.empty()) {
+    options.push.start_s = push[0];
+    options.push.duration_s = push[1];
+    for (int i = 0; i < 3; ++i) options.push.force[i] = push[2 + i];
+    if (push[0] < 0 || push[1] <= 0) {
+      std::fprintf(stderr, "sim_bridge: --push: START_S must be >= 0 and DURATION_S > 0\n");
+      return 2;
+    }
   }
 
   try {
@@ -56,11 +93,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (no_noise) options.noise.enabled = false;
-  if (!push.empty()) {
-    options.push.start_s = push[0];
-    options.push.duration_s = push[1];
-    for (int i = 0; i < 3; ++i) options.push.force[i] = push[2 + i];
-  }
 
   std::string error;
   auto sim = csb::CassieBoardSim::Load(scene, &error);
@@ -69,8 +101,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (initial_speed != 0.0) sim->SetInitialSpeed(initial_speed);
+  std::unique_ptr<csb::LiveViewer> live_viewer;
+  if (viewer) {
+    live_viewer = csb::LiveViewer::Open(sim->model(), sim->data(), csb::ViewerCamera{}, &error);
+    if (!live_viewer) {
+      std::fprintf(stderr, "sim_bridge: %s\n", error.c_str());
+      return 2;
+    }
+    options.viewer_snapshot = live_viewer->snapshot();
+  }
   lcm::LCM lcm(url);
   csb::RequireGood(lcm, url);
   csb::SimLoop loop(&lcm, std::move(sim), options);
-  return loop.Run();
+  if (!live_viewer) return loop.Run();
+  return live_viewer->RunAlongside([&loop] { return loop.Run(); });
 }

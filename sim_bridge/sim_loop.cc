@@ -53,17 +53,20 @@ void SimLoop::OnCommand(const lcm::ReceiveBuffer*, const std::string&, const mot
 }
 
 void SimLoop::PublishSample() {
+  const bool board_sample = seq_ % kRobotSamplesPerBoardSample == 0;
   sim_->ReadRobotOutput(&output_);
-  sim_->ReadBoardSensors(&board_);
   sim_->ReadGroundTruth(&truth_);
   output_.seq = seq_;
-  board_.seq = seq_;
   truth_.sample_seq = seq_;
   sensors_.Corrupt(&output_);
-  sensors_.Corrupt(&board_);
+  if (board_sample) {
+    sim_->ReadBoardSensors(&board_);
+    board_.seq = seq_;
+    sensors_.Corrupt(&board_);
+  }
   // Ground truth first: whoever reacts to the robot output can already compare with it.
   truth_pub_.Publish(truth_);
-  board_pub_.Publish(board_);
+  if (board_sample) board_pub_.Publish(board_);
   output_pub_.Publish(output_);
 }
 
@@ -83,6 +86,7 @@ void SimLoop::ApplyCommandAndStep() {
   const bool pushing = p.start_s >= 0 && sim_->time() >= p.start_s && sim_->time() < p.start_s + p.duration_s;
   sim_->SetPelvisForce(pushing ? p.force[0] : 0, pushing ? p.force[1] : 0, pushing ? p.force[2] : 0);
   sim_->Step();
+  if (options_.viewer_snapshot) options_.viewer_snapshot->Offer(sim_->data(), MonotonicMicros());
   ++seq_;
   status_.Increment(c_steps_);
   status_.Set(c_warnings_, sim_->warning_count());

@@ -19,6 +19,7 @@
 
 #include "cassie_board_sim.h"
 #include "sensor_model.h"
+#include "state_snapshot.h"
 
 namespace csb {
 
@@ -37,7 +38,11 @@ struct SimLoopOptions {
   int lockstep_resend_ms = 200;      // republish the current sample when no answer came in this long
   double lockstep_give_up_s = 10.0;  // exit with an error when no command at all arrives for this long
   int64_t realtime_command_timeout_us = kRobotInputTimeoutUs;  // robot behaviour: zero torque after the last command
+  StateSnapshot* viewer_snapshot = nullptr;  // when set, offered the state after each step (sim_bridge --viewer)
 };
+
+// The board's sensor node samples at 1 kHz: one board sample every second robot sample (those with even seq).
+inline constexpr int kRobotSamplesPerBoardSample = 2;
 
 class SimLoop {
  public:

@@ -4,7 +4,7 @@ include(GoogleTest)
 # machine and parallel tests cannot hear each other. Usage in add_test: COMMAND ${CSB_NETNS} <cmd> <args...>
 set(CSB_NETNS ${CMAKE_CURRENT_SOURCE_DIR}/run_in_netns.sh CACHE INTERNAL "private network namespace runner")
 
-foreach(sub lcm_util models system sim_bridge snakeboard cassie_model hw_bridge hw_bridge_hil estimator controller tools fuzz reliability)
+foreach(sub common lcm_util models system sim_bridge snakeboard cassie_model hw_bridge hw_bridge_hil estimator controller tools fuzz reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <csb/geometry.h>
 #include <csb/qp/grasp_map.h>
 
 namespace csb::controller {
@@ -74,7 +75,7 @@ void BalanceController::DesiredWrench(const BalanceState& state, const BalanceRe
   // Desired pelvis orientation: upright, yawed so that the rotor angle psi follows its reference.
   const Eigen::Matrix3d R = kin_.pelvis_rotation;
   const double yaw = std::atan2(R(1, 0), R(0, 0));
-  const double yaw_d = yaw - std::remainder(state.psi - ref.psi, 2.0 * M_PI);
+  const double yaw_d = yaw - WrapAngle(state.psi - ref.psi);
   const Eigen::Matrix3d Rd = Eigen::AngleAxisd(yaw_d, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Quaterniond e(Rd.transpose() * R);  // (delta, xi): rotation from desired to actual
   const double delta = e.w() >= 0 ? e.w() : -e.w();

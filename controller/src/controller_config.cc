@@ -136,8 +136,9 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
     throw std::runtime_error(path + ": 'ride.front_pad_leg' must be left or right");
   }
   ride.front_pad_left_leg = front == "left";
-  if (ride.hip_yaw_limit > 0.39)
-    throw std::runtime_error(path + ": 'ride.hip_yaw_limit' exceeds the hip-yaw joint range (0.39 rad)");
+  if (ride.hip_yaw_limit > kHipYawRange)
+    throw std::runtime_error(path + ": 'ride.hip_yaw_limit' exceeds the hip-yaw joint range (" +
+                             std::to_string(kHipYawRange) + " rad)");
   c.torque_limit = r.Array<kNumMotors>("torque_limit", 0);
   for (int i = 0; i < kNumMotors; ++i)
     if (c.torque_limit[i] > kMotorTorqueLimit[i])

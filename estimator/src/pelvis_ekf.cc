@@ -11,7 +11,7 @@ namespace csb::estimator {
 namespace {
 
 constexpr int kTheta = 0, kVel = 3, kPos = 6, kGyroBias = 9, kAccelBias = 12;
-const Eigen::Vector3d kGravity(0.0, 0.0, -9.81);
+const Eigen::Vector3d kGravityInWorld(0.0, 0.0, -kGravity);  // m/s^2
 
 // Contact points per foot: (toe, heel) of the left foot, then of the right foot.
 constexpr int kFootPoints[2][2] = {{kLeftToePoint, kLeftHeelPoint}, {kRightToePoint, kRightHeelPoint}};
@@ -46,7 +46,7 @@ void PelvisEkf::Propagate(double dt, const Eigen::Vector3d& gyro, const Eigen::V
   last_gyro_ = gyro;
   const Eigen::Vector3d omega = gyro - gyro_bias_;
   const Eigen::Vector3d force = accel - accel_bias_;
-  const Eigen::Vector3d world_accel = rotation_ * force + kGravity;
+  const Eigen::Vector3d world_accel = rotation_ * force + kGravityInWorld;
 
   // Error dynamics linearised about the state before the step.
   Covariance f = Covariance::Identity();

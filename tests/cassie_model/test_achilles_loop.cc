@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <csb/mujoco/mujoco_handles.h>
+
 #include "csb/cassie_model/cassie_kinematics.h"
 #include "csb/cassie_model/raw_output_mapping.h"
 #include "test_helpers.h"
@@ -93,22 +95,15 @@ TEST(RawOutputMappingTest, DrivesAndEncodersLandOnTheirJoints) {
 
 // --- Against the full closed-chain model ---------------------------------------------------------------------
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-
 class FullModelTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string path = std::string(CSB_MODEL_DIR) + "/cassie.xml";
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
-    char error[1000] = "";
-    mj_.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+    std::string error;
+    mj_ = LoadMjModel(path, &error);
     ASSERT_NE(mj_, nullptr) << error;
-    data_.reset(mj_makeData(mj_.get()));
+    data_ = MakeMjData(mj_.get());
   }
   int Id(mjtObj type, const std::string& name) const {
     const int id = mj_name2id(mj_.get(), type, name.c_str());
@@ -122,8 +117,8 @@ class FullModelTest : public ::testing::Test {
     return Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * id) + rotation * local;
   }
 
-  std::unique_ptr<mjModel, ModelDeleter> mj_;
-  std::unique_ptr<mjData, DataDeleter> data_;
+  MjModelPtr mj_;
+  MjDataPtr data_;
 };
 
 TEST_F(FullModelTest, TotalMassIsConservedByTheLumping) {

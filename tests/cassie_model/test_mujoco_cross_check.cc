@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <csb/mujoco/mujoco_handles.h>
+
 #include "csb/cassie_model/cassie_dynamics.h"
 #include "test_helpers.h"
 
@@ -18,15 +20,6 @@ namespace csb::cassie_model {
 namespace {
 
 using testing::ReducedModel;
-
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using MjModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using MjDataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 // The reduced URDF with a 'world' root and a floating joint to the pelvis, which MuJoCo turns into a free joint.
 MjModelPtr LoadFloatingUrdfInMujoco() {
@@ -40,10 +33,10 @@ MjModelPtr LoadFloatingUrdfInMujoco() {
   xml.replace(xml.rfind("</robot>"), 8, floating);
   const std::string path = (std::filesystem::path(::testing::TempDir()) / "cassie_reduced_floating.urdf").string();
   std::ofstream(path) << xml;
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  std::string error;
+  MjModelPtr m = LoadMjModel(path, &error);
   EXPECT_NE(m, nullptr) << error;
-  return MjModelPtr(m);
+  return m;
 }
 
 class MujocoCrossCheckTest : public ::testing::Test {
@@ -51,7 +44,7 @@ class MujocoCrossCheckTest : public ::testing::Test {
   void SetUp() override {
     mj_ = LoadFloatingUrdfInMujoco();
     ASSERT_NE(mj_, nullptr);
-    data_.reset(mj_makeData(mj_.get()));
+    data_ = MakeMjData(mj_.get());
     ASSERT_EQ(mj_->nq, kNq);
     ASSERT_EQ(mj_->nv, kNv);
     ASSERT_EQ(mj_->jnt_type[0], mjJNT_FREE);

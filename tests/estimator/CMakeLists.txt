@@ -9,7 +9,7 @@ add_executable(test_estimator
   test_input_check.cc
   test_frozen_imu_detector.cc
 )
-target_link_libraries(test_estimator PRIVATE csb_estimator csb_estimator_lcm mujoco::mujoco GTest::gtest_main)
+target_link_libraries(test_estimator PRIVATE csb_estimator csb_estimator_lcm csb_mujoco GTest::gtest_main)
 target_compile_definitions(test_estimator PRIVATE
   CSB_ESTIMATOR_CONFIG_PATH="${CSB_ESTIMATOR_CONFIG}"
   CSB_SNAKEBOARD_XML="${CSB_MODEL_DIR}/scene_board.xml")

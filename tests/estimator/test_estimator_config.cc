@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <csb/mujoco/mujoco_handles.h>
+
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -29,9 +31,8 @@ TEST(EstimatorConfig, ShippedFileLoads) {
 
 TEST(EstimatorConfig, BoardGeometryMatchesTheMujocoBoard) {
   const EstimatorConfig c = LoadEstimatorConfig(CSB_ESTIMATOR_CONFIG_PATH);
-  char error[512] = "";
-  std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML(CSB_SNAKEBOARD_XML /* the board alone on flat ground */, nullptr, error, sizeof(error)),
-                                                 mj_deleteModel);
+  std::string error;
+  const MjModelPtr m = LoadMjModel(CSB_SNAKEBOARD_XML /* the board alone on flat ground */, &error);
   ASSERT_TRUE(m) << error;
   const int front = mj_name2id(m.get(), mjOBJ_BODY, "pad_front");
   const int back = mj_name2id(m.get(), mjOBJ_BODY, "pad_back");
@@ -47,7 +48,7 @@ TEST(EstimatorConfig, BoardGeometryMatchesTheMujocoBoard) {
   EXPECT_NEAR(c.board.wheel_radius, m->geom_size[3 * wheel_geom], 1e-9);
   EXPECT_NEAR(c.board.wheel_track, 2.0 * m->body_pos[3 * wheel_body + 1], 1e-9);
   // Contact points are foot spheres of radius 0.02 resting on the pad top: board origin + pad offset + half height.
-  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m.get()), mj_deleteData);
+  const MjDataPtr d = MakeMjData(m.get());
   mj_forward(m.get(), d.get());
   const double pad_top_z = d->geom_xpos[3 * pad_top + 2] + m->geom_size[3 * pad_top + 2];
   EXPECT_NEAR(c.board.contact_point_height, pad_top_z + 0.02, 1e-6);

@@ -4,10 +4,7 @@ namespace csb::test {
 
 ModelPtr LoadModel(std::string_view file, std::string* error) {
   const std::string path = std::string(CSB_MODEL_DIR) + "/" + std::string(file);
-  char message[1024] = "";
-  ModelPtr m(mj_loadXML(path.c_str(), nullptr, message, sizeof(message)));
-  if (!m) *error = path + ": " + message;
-  return m;
+  return LoadMjModel(path, error);
 }
 
 int Id(const mjModel* m, mjtObj type, std::string_view name) {

@@ -3,20 +3,16 @@
 
 #include <mujoco/mujoco.h>
 
+#include <csb/mujoco/mujoco_handles.h>
+
 #include <memory>
 #include <string>
 #include <string_view>
 
 namespace csb::test {
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+using ModelPtr = MjModelPtr;
+using DataPtr = MjDataPtr;
 
 // Loads models/<file>; on failure returns null and puts MuJoCo's message in *error.
 ModelPtr LoadModel(std::string_view file, std::string* error);

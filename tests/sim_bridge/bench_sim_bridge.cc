@@ -1,9 +1,13 @@
 // Benchmark of the simulation: the bare mj_step rate of the scene, and the sim_bridge lockstep rate with a trivial
-// client (a joint PD hold answering every sample over LCM), as steps per second and their ratio.
+// client (a joint PD hold answering every sample over LCM), as steps per second and their ratio. With a display
+// (DISPLAY set), the same lockstep rate and a real-time run's missed deadlines with and without --viewer.
 // Run inside a private network namespace: tests/run_in_netns.sh build/tests/sim_bridge/bench_sim_bridge
+// (with the viewer on a virtual display: tests/run_in_netns.sh xvfb-run -a -s "-screen 0 1280x800x24" ...)
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 #include <mujoco/mujoco.h>
@@ -46,7 +50,12 @@ struct Client {
   }
 };
 
-double LockstepRate(const std::string& scene, double duration) {
+struct RunFigures {
+  double steps_per_s = 0;  // answered samples per wall second, from the first answer on
+  long long overruns = -1, late = -1;  // the real-time run's counters from sim_bridge's final status line
+};
+
+RunFigures RunSimBridge(const std::string& scene, double duration, const std::vector<std::string>& mode) {
   const char* url = "udpm://239.255.76.67:7667?ttl=0";
   lcm::LCM lcm(url);
   if (!lcm.good()) return 0;
@@ -54,9 +63,10 @@ double LockstepRate(const std::string& scene, double duration) {
   lcm.subscribe(csb::channel::kRobotOutput, &Client::On, &client);
   char dur[32];
   std::snprintf(dur, sizeof dur, "%g", duration);
-  csb::process::ChildProcess sim({CSB_SIM_BRIDGE, "--lockstep", "--no-noise", "--scene", scene, "--duration", dur,
-                                  "--lcm-url", url},
-                                 "/tmp/bench_sim_bridge.log");
+  std::vector<std::string> argv = {CSB_SIM_BRIDGE, "--no-noise", "--scene", scene, "--duration", dur, "--lcm-url", url};
+  argv.insert(argv.end(), mode.begin(), mode.end());
+  const std::string log = "/tmp/bench_sim_bridge.log";
+  csb::process::ChildProcess sim(argv, log);
   Clock::time_point first{};
   int64_t at_first = 0;
   while (sim.Running()) {
@@ -64,7 +74,19 @@ double LockstepRate(const std::string& scene, double duration) {
     if (client.answered > 0 && at_first == 0) first = Clock::now(), at_first = client.answered;
   }
   const double wall = std::chrono::duration<double>(Clock::now() - first).count();
-  return (client.answered - at_first) / wall;
+  RunFigures figures;
+  figures.steps_per_s = (client.answered - at_first) / wall;
+  const std::string text = csb::process::ReadFile(log);
+  const size_t summary = text.rfind("sim_bridge: ", text.find(" steps, "));  // the loop's final line
+  long long steps = 0, commands = 0, invalid = 0, stale = 0, resends = 0;
+  if (summary != std::string::npos)
+    std::sscanf(text.c_str() + summary, "sim_bridge: %lld steps, %lld commands, %lld invalid, %lld stale, %lld resends, "
+                "%lld overruns", &steps, &commands, &invalid, &stale, &resends, &figures.overruns);
+  return figures;
+}
+
+double LockstepRate(const std::string& scene, double duration) {
+  return RunSimBridge(scene, duration, {"--lockstep"}).steps_per_s;
 }
 
 }  // namespace
@@ -77,5 +99,17 @@ int main() {
   std::printf("sim_bridge lockstep, PD client, LCM: %10.0f steps/s  (%.2f x real time)\n", lockstep,
               lockstep * 0.0005);
   std::printf("ratio lockstep / bare:               %10.3f\n", bare > 0 ? lockstep / bare : 0.0);
+  const char* display = std::getenv("DISPLAY");
+  if (display && *display) {
+    const double viewed = RunSimBridge(scene, 5.0, {"--lockstep", "--viewer"}).steps_per_s;
+    std::printf("sim_bridge lockstep with --viewer:   %10.0f steps/s  (%.2f x without)\n", viewed,
+                lockstep > 0 ? viewed / lockstep : 0.0);
+    const RunFigures rt = RunSimBridge(scene, 5.0, {"--realtime"});
+    const RunFigures rt_viewed = RunSimBridge(scene, 5.0, {"--realtime", "--viewer"});
+    std::printf("sim_bridge --realtime, 10000 steps:  %10lld overruns without the viewer, %lld with --viewer\n",
+                rt.overruns, rt_viewed.overruns);
+  } else {
+    std::printf("no DISPLAY: the --viewer figures need one (run under xvfb-run)\n");
+  }
   return bare > 0 && lockstep > 0 ? 0 : 1;
 }

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/board_sensors_t.hpp>
 #include <csb/channels.h>
 #include <csb/ground_truth_t.hpp>
 #include <csb/lcm_util/lcm_handle.h>
@@ -32,6 +33,7 @@ constexpr char kUrl[] = "udpm://239.255.76.67:7667?ttl=0";
 
 struct RunRecord {
   std::vector<int64_t> seq, utime;        // robot outputs in arrival order, duplicates removed
+  std::vector<int64_t> board_seq, board_utime;  // board sensor samples, the same way
   std::map<int64_t, uint64_t> truth_hash;  // per sample: hash of the full MuJoCo state bits
   std::vector<double> pelvis_z;
   std::map<std::string, int64_t> counters;  // last sim_bridge status
@@ -58,6 +60,7 @@ class Client {
   Client(lcm::LCM* lcm, RunRecord* rec, bool send_nan_first) : lcm_(lcm), rec_(rec), send_nan_(send_nan_first) {
     lcm->subscribe(channel::kRobotOutput, &Client::OnOutput, this);
     lcm->subscribe(channel::kGroundTruth, &Client::OnTruth, this);
+    lcm->subscribe(channel::kBoardSensors, &Client::OnBoard, this);
     lcm->subscribe(std::string(channel::kStatusPrefix) + "sim_bridge", &Client::OnStatus, this);
   }
 
@@ -78,6 +81,11 @@ class Client {
       send_nan_ = false;
     }
     lcm_->publish(channel::kMotorCommand, &cmd);
+  }
+  void OnBoard(const lcm::ReceiveBuffer*, const std::string&, const board_sensors_t* msg) {
+    if (!rec_->board_seq.empty() && msg->seq == rec_->board_seq.back()) return;  // a resend
+    rec_->board_seq.push_back(msg->seq);
+    rec_->board_utime.push_back(msg->utime);
   }
   void OnTruth(const lcm::ReceiveBuffer*, const std::string&, const ground_truth_t* msg) {
     rec_->truth_hash[msg->sample_seq] = HashState(*msg);
@@ -121,6 +129,12 @@ TEST(SimBridgeProcess, LockstepStepsOncePerCommandWithConsistentClock) {
   EXPECT_EQ(rec.counters["steps"], steps);
   EXPECT_EQ(rec.counters["commands"], steps);
   EXPECT_EQ(static_cast<int64_t>(rec.truth_hash.size()), steps + 1);
+  // The board's sensor node runs at 1 kHz: one board sample with every second robot sample, from the first one.
+  ASSERT_EQ(static_cast<int64_t>(rec.board_seq.size()), steps / 2 + 1);
+  for (size_t i = 0; i < rec.board_seq.size(); ++i) {
+    ASSERT_EQ(rec.board_seq[i], 2 * static_cast<int64_t>(i));
+    ASSERT_EQ(rec.board_utime[i], 2 * static_cast<int64_t>(i) * 500) << "board sample " << i;
+  }
   // Held by the PD client on the board, Cassie does not fall in half a second.
   EXPECT_NEAR(rec.pelvis_z.back(), rec.pelvis_z.front(), 0.05);
 }
@@ -148,38 +162,61 @@ TEST(SimBridgeProcess, NanCommandIsCountedAndDropped) {
   EXPECT_NEAR(rec.pelvis_z.back(), rec.pelvis_z.front(), 0.02);
 }
 
+struct StartupResult {
+  int exit_code;
+  std::string log;
+};
+
+StartupResult StartAndWait(const std::vector<std::string>& argv, const std::string& name) {
+  const std::string log = ::testing::TempDir() + name + ".log";
+  ChildProcess p(argv, log);
+  const int code = p.Wait(20);
+  return {code, ReadFile(log)};
+}
+
+std::string WriteTempFile(const std::string& name, const char* text) {
+  const std::string path = ::testing::TempDir() + name;
+  FILE* f = fopen(path.c_str(), "w");
+  fputs(text, f);
+  fclose(f);
+  return path;
+}
+
+// Every refusal is exit code 2 (bad configuration or flags) with a short message that names what is wrong.
+void ExpectRefused(const StartupResult& r, const std::string& expected_text) {
+  EXPECT_EQ(r.exit_code, 2) << r.log;
+  EXPECT_NE(r.log.find(expected_text), std::string::npos) << r.log;
+  EXPECT_LT(r.log.size(), 400u) << r.log;
+}
+
 TEST(SimBridgeProcess, BadStartupInputIsAClearErrorNotACrash) {
-  {
-    ChildProcess p({CSB_SIM_BRIDGE, "--scene", "/nonexistent/scene.xml"}, ::testing::TempDir() + "bad1.log");
-    EXPECT_NE(p.Wait(10), 0);
-    EXPECT_NE(ReadFile(::testing::TempDir() + "bad1.log").find("scene"), std::string::npos);
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--scene", "/nonexistent/scene.xml"}, "bad_scene_missing"),
+                "/nonexistent/scene.xml");
+  const std::string broken = WriteTempFile("broken_scene.xml", "<mujoco><worldbody><body name='pelvis'></worldbody>");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--scene", broken}, "bad_scene_broken"), "cannot load '" + broken);
+  const std::string cfg = WriteTempFile("bad_config.yaml", "sensors:\n  enabled: true\n");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--config", cfg}, "bad_config"), "missing field");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--config", "/nonexistent/sim.yaml"}, "bad_config_missing"),
+                "/nonexistent/sim.yaml");
+}
+
+TEST(SimBridgeProcess, ContradictoryOrAbsurdFlagsAreRefused) {
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--lockstep", "--realtime"}, "bad_modes"), "excludes");
+  for (const char* duration : {"0", "-1", "1e300", "nan", "inf", "ten"}) {
+    ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--duration", duration}, "bad_duration"), "--duration");
   }
-  {
-    const std::string broken = ::testing::TempDir() + "broken_scene.xml";
-    FILE* f = fopen(broken.c_str(), "w");
-    fputs("<mujoco><worldbody><body name='pelvis'></worldbody>", f);
-    fclose(f);
-    const std::string log = ::testing::TempDir() + "bad2.log";
-    ChildProcess p({CSB_SIM_BRIDGE, "--scene", broken}, log);
-    EXPECT_EQ(p.Wait(10), 2);
-    EXPECT_NE(ReadFile(log).find("cannot load scene"), std::string::npos) << ReadFile(log);
-  }
-  {
-    const std::string log = ::testing::TempDir() + "bad3.log";
-    ChildProcess p({CSB_SIM_BRIDGE, "--duration", "-1"}, log);
-    EXPECT_NE(p.Wait(10), 0);
-    EXPECT_NE(p.Wait(10), 128 + 11);  // not a segfault
-  }
-  {
-    const std::string cfg = ::testing::TempDir() + "bad_config.yaml";
-    FILE* f = fopen(cfg.c_str(), "w");
-    fputs("sensors:\n  enabled: true\n", f);
-    fclose(f);
-    const std::string log = ::testing::TempDir() + "bad4.log";
-    ChildProcess p({CSB_SIM_BRIDGE, "--config", cfg}, log);
-    EXPECT_EQ(p.Wait(10), 2);
-    EXPECT_NE(ReadFile(log).find("missing field"), std::string::npos) << ReadFile(log);
-  }
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--duration", "0"}, "bad_duration_0"), "from 0.001 to 1e+06");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--initial-speed", "nan"}, "bad_speed"), "--initial-speed");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--push", "1,0,10,0,0"}, "bad_push"), "--push");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--no-such-flag"}, "bad_flag"), "--no-such-flag");
+  EXPECT_EQ(StartAndWait({CSB_SIM_BRIDGE, "--help"}, "help").exit_code, 0);
+}
+
+TEST(SimBridgeProcess, ViewerWithoutADisplayIsRefused) {
+  const StartupResult r = StartAndWait({"/usr/bin/env", "-u", "DISPLAY", "-u", "WAYLAND_DISPLAY", CSB_SIM_BRIDGE,
+                                        "--viewer", "--duration", "0.01"},
+                                       "viewer_no_display");
+  ExpectRefused(r, "--viewer needs a display");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "offscreen_renderer.h"
 
 #include <cstring>
+#include <utility>
 
 #include <GLFW/glfw3.h>
 
@@ -8,13 +9,13 @@ namespace csb::render {
 
 OffscreenRenderer::OffscreenRenderer(const std::string& scene_path, int width, int height)
     : width_(width), height_(height) {
-  char load_error[1000] = "";
-  model_ = mj_loadXML(scene_path.c_str(), nullptr, load_error, sizeof load_error);
-  if (!model_) {
-    error_ = "cannot load scene '" + scene_path + "': " + load_error;
+  MjModelAndData mj = LoadMjModelAndData(scene_path, &error_);
+  if (!mj) {
+    error_ = "scene: " + error_;
     return;
   }
-  data_ = mj_makeData(model_);
+  model_ = std::move(mj.model);
+  data_ = std::move(mj.data);
   if (!glfwInit()) {
     error_ = "no OpenGL: GLFW cannot open the display (DISPLAY='" +
              std::string(getenv("DISPLAY") ? getenv("DISPLAY") : "") +
@@ -37,8 +38,8 @@ OffscreenRenderer::OffscreenRenderer(const std::string& scene_path, int width, i
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);
   mjr_defaultContext(&context_);
-  mjv_makeScene(model_, &scene_, 5000);
-  mjr_makeContext(model_, &context_, mjFONTSCALE_100);
+  mjv_makeScene(model_.get(), &scene_, 5000);
+  mjr_makeContext(model_.get(), &context_, mjFONTSCALE_100);
   have_context_ = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN) error_ = "no OpenGL offscreen framebuffer on this display";
@@ -50,14 +51,12 @@ OffscreenRenderer::~OffscreenRenderer() {
     mjv_freeScene(&scene_);
   }
   if (window_) glfwDestroyWindow(static_cast<GLFWwindow*>(window_));
-  if (data_) mj_deleteData(data_);
-  if (model_) mj_deleteModel(model_);
 }
 
 void OffscreenRenderer::Render(const std::vector<double>& qpos, double look_x, double look_y,
                                const CameraSettings& camera, std::vector<unsigned char>* rgb) {
   std::memcpy(data_->qpos, qpos.data(), sizeof(mjtNum) * model_->nq);
-  mj_kinematics(model_, data_);  // positions only: the log holds no forces to show
+  mj_kinematics(model_.get(), data_.get());  // positions only: the log holds no forces to show
   camera_.type = mjCAMERA_FREE;
   camera_.lookat[0] = look_x;
   camera_.lookat[1] = look_y;
@@ -65,7 +64,7 @@ void OffscreenRenderer::Render(const std::vector<double>& qpos, double look_x, d
   camera_.distance = camera.distance;
   camera_.azimuth = camera.azimuth;
   camera_.elevation = camera.elevation;
-  mjv_updateScene(model_, data_, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
   std::vector<unsigned char> bottom_up(static_cast<size_t>(width_) * height_ * 3);

@@ -8,6 +8,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <csb/mujoco/mujoco_handles.h>
+
 namespace csb::render {
 
 struct CameraSettings {
@@ -36,8 +38,8 @@ class OffscreenRenderer {
  private:
   std::string error_;
   int width_, height_;
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
+  MjModelPtr model_;
+  MjDataPtr data_;
   void* window_ = nullptr;  // GLFWwindow
   mjvScene scene_;
   mjvOption option_;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <csb/geometry.h>
+
 namespace csb::cassie_model {
 namespace {
 
@@ -69,7 +71,7 @@ LoopClosure SolveCircle(const Eigen::Vector3d& u, const Eigen::Vector3d& h, cons
   if (!(r > 1e-12) || std::abs(k) > r) return {};
   const double center = std::atan2(b, a);
   const double offset = std::acos(k / r);
-  auto wrap_near = [reference](double angle) { return reference + std::remainder(angle - reference, 2 * M_PI); };
+  auto wrap_near = [reference](double angle) { return reference + WrapAngle(angle - reference); };
   const double first = wrap_near(center + offset);
   const double second = wrap_near(center - offset);
   return {std::abs(first - reference) <= std::abs(second - reference) ? first : second, true};

@@ -1,15 +1,13 @@
 // Spatial-vector helpers (Featherstone notation), world frame about the world origin, [angular; linear].
 #pragma once
 
+#include <csb/geometry.h>
+
 #include "csb/cassie_model/cassie_types.h"
 
 namespace csb::cassie_model::spatial {
 
-inline Eigen::Matrix3d Skew(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d s;
-  s << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-  return s;
-}
+using csb::Skew;
 
 // Motion subspace of a revolute joint with world axis `axis` through world point `anchor`.
 inline Vector6d RevoluteAxis(const Eigen::Vector3d& axis, const Eigen::Vector3d& anchor) {

@@ -68,4 +68,8 @@ inline constexpr std::array<double, kNumMotors> kMotorTorqueLimit = {
 // Gear ratios (joint side / motor side), motor order.
 inline constexpr std::array<double, kNumMotors> kMotorGearRatio = {25, 25, 16, 16, 50, 25, 25, 16, 16, 50};
 
+// Range of both hip-yaw joints, rad, symmetric about zero: +-22.5 deg (pi / 8) in the reduced URDF and the MuJoCo
+// model; gait amplitudes and clamps stay inside it.
+inline constexpr double kHipYawRange = 0.39269908169872414;
+
 }  // namespace csb

@@ -4,13 +4,12 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include <csb/geometry.h>
+
 namespace csb::estimator {
 
-inline Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
+using csb::Skew;
+using csb::WrapAngle;
 
 // Rotation matrix of the rotation vector w (Rodrigues), exact to round-off near zero.
 inline Eigen::Matrix3d ExpSO3(const Eigen::Vector3d& w) {
@@ -19,12 +18,6 @@ inline Eigen::Matrix3d ExpSO3(const Eigen::Vector3d& w) {
   if (angle < 1e-8) return Eigen::Matrix3d::Identity() + k + 0.5 * k * k;
   return Eigen::Matrix3d::Identity() + (std::sin(angle) / angle) * k +
          ((1.0 - std::cos(angle)) / (angle * angle)) * k * k;
-}
-
-// Angle wrapped to (-pi, pi].
-inline double WrapAngle(double a) {
-  a = std::remainder(a, 2.0 * M_PI);
-  return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
 
 // Heading of the body x axis projected on the world xy plane (Z-Y-X yaw).

@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include <csb/geometry.h>
+
 #include "csb/cassie_model/cassie_types.h"
 
 namespace csb::cassie_model {
@@ -71,7 +73,7 @@ class CassieModel {
   int contact_link(ContactPoint point) const { return contact_links_[point]; }
 
   const JointLimit& joint_limit(Joint j) const { return joint_limits_[j]; }
-  // Gravity in the world frame, m/s^2 (URDF has none: the MuJoCo default, -9.81 along z).
+  // Gravity in the world frame, m/s^2 (URDF has none: the MuJoCo default, -kGravity along z).
   const Eigen::Vector3d& gravity() const { return gravity_; }
 
  private:
@@ -87,7 +89,7 @@ class CassieModel {
   int imu_link_ = -1;
   std::array<int, kNumContactPoints> contact_links_{};
   std::array<JointLimit, kNumLegJoints> joint_limits_{};
-  Eigen::Vector3d gravity_{0, 0, -9.81};
+  Eigen::Vector3d gravity_{0, 0, -kGravity};
 };
 
 // The path of models/cassie_reduced.urdf in the source tree when the build defines CSB_MODEL_DIR, else relative.

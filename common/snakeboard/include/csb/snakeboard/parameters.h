@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include <csb/geometry.h>
+
 namespace csb::snakeboard {
 
 struct Parameters {
@@ -13,7 +15,7 @@ struct Parameters {
   double J = 0.016;       // board yaw inertia about its centre [kg m^2]
   double Jr = 0.072;      // rotor (rider torso) yaw inertia [kg m^2]
   double Jw = 0.0013;     // yaw inertia of each axle / foot pad [kg m^2]
-  double g = 9.81;        // gravity [m/s^2]
+  double g = kGravity;    // gravity [m/s^2]
   double incline = 0.0;   // ground slope alpha about the world y axis [rad]; world +x points uphill (eq. 26)
 };
 
