@@ -52,13 +52,13 @@ struct Client {
 
 struct RunFigures {
   double steps_per_s = 0;  // answered samples per wall second, from the first answer on
-  long long overruns = -1, late = -1;  // the real-time run's counters from sim_bridge's final status line
+  long long overruns = -1;  // the real-time run's missed deadlines, from sim_bridge's final status line
 };
 
 RunFigures RunSimBridge(const std::string& scene, double duration, const std::vector<std::string>& mode) {
   const char* url = "udpm://239.255.76.67:7667?ttl=0";
   lcm::LCM lcm(url);
-  if (!lcm.good()) return 0;
+  if (!lcm.good()) return {};
   Client client(&lcm);
   lcm.subscribe(csb::channel::kRobotOutput, &Client::On, &client);
   char dur[32];
