@@ -52,7 +52,7 @@ if(glfw3_FOUND)
   add_library(csb_render render/qpos_frames.cc render/offscreen_renderer.cc render/video_encoder.cc
     render/report_scene.cc)
   target_include_directories(csb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
-  target_link_libraries(csb_render PUBLIC mujoco::mujoco glfw csb_common csb_lcmtypes lcm::lcm PRIVATE yaml-cpp)
+  target_link_libraries(csb_render PUBLIC mujoco::mujoco csb_mujoco glfw csb_common csb_lcmtypes lcm::lcm PRIVATE yaml-cpp)
   add_executable(render render/main.cc)
   target_link_libraries(render PRIVATE csb_render CLI11::CLI11)
   install(TARGETS render RUNTIME DESTINATION bin)
