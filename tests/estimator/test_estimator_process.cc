@@ -79,10 +79,15 @@ class Observer {
     if (!have_start_heading_) start_heading_ = m->board_planar[2];
     have_start_heading_ = true;
   }
-  // The estimator publishes the robot state, then the board state of the same sample.
-  void OnRobotState(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* m) { robot_ = *m; }
+  // The estimator publishes the board state, then the robot state of the same sample (the controller ticks on the
+  // robot state): the pair is compared when its second half comes, whichever that is.
+  void OnRobotState(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* m) {
+    robot_ = *m;
+    if (board_.sample_seq == m->sample_seq && compared_seq_ != m->sample_seq) Compare(robot_, board_);
+  }
   void OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* m) {
-    if (m->sample_seq == robot_.sample_seq) Compare(robot_, *m);
+    board_ = *m;
+    if (robot_.sample_seq == m->sample_seq && compared_seq_ != m->sample_seq) Compare(robot_, board_);
   }
   void OnStatus(const lcm::ReceiveBuffer*, const std::string&, const process_status_t* m) {
     if (!comparing_) return;
@@ -98,6 +103,7 @@ class Observer {
   }
 
   void Compare(const robot_state_t& est, const board_state_t& be) {
+    compared_seq_ = est.sample_seq;
     const auto found = truth_.find(est.sample_seq);
     if (found == truth_.end()) return;
     const ground_truth_t& g = found->second;
@@ -141,6 +147,8 @@ class Observer {
 
   std::map<int64_t, ground_truth_t> truth_;
   robot_state_t robot_{};
+  board_state_t board_{};
+  int64_t compared_seq_ = -1;
   bool comparing_ = false;
   bool have_start_heading_ = false;
   double start_heading_ = 0.0;

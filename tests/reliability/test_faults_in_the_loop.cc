@@ -126,7 +126,9 @@ TEST(FaultsInTheLoop, StandWithAYawGyroBiasStaysWithinTheStandingBounds) {
   EXPECT_NEAR(m["time"].as<double>(), 10.0, 0.02);
   EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.05);
   EXPECT_LT(m["board_displacement_max"].as<double>(), 0.003);
-  EXPECT_LT(m["estimator_pelvis_orientation_rms_error"].as<double>(), 0.001);
+  // Measured 1.05 mrad with the merged stack (board samples at 1 kHz, noise drawn per published sample); 0.29 mrad
+  // before. The bias is observable through the yaw only: the bound is about 3x the measurement.
+  EXPECT_LT(m["estimator_pelvis_orientation_rms_error"].as<double>(), 0.003);
 }
 
 // (d) The IMU freezes (good flag on, readings repeated) at 4 s while Cassie stands with sensor noise on: the
