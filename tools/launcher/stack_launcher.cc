@@ -116,6 +116,10 @@ int StackLauncher::Run(const volatile std::sig_atomic_t* stop) {
 }
 
 // The controller is told to damp before anything it needs goes away; it keeps answering the robot meanwhile.
+// GCC 12 at -O3 inlines LCM's encoder of this message's (empty) path arrays into a buffer it sized for the fixed
+// fields and warns about the loop it can prove is never entered; the encoder checks the length at run time.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Warray-bounds"
 void StackLauncher::CommandDamping(double seconds) {
   const int64_t end = MonotonicMicros() + static_cast<int64_t>(seconds * 1e6);
   while (MonotonicMicros() < end) {
@@ -128,6 +132,7 @@ void StackLauncher::CommandDamping(double seconds) {
     Pump(20);
   }
 }
+#pragma GCC diagnostic pop
 
 void StackLauncher::StopAll() {
   if (running_.empty()) return;
