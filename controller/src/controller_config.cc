@@ -7,12 +7,10 @@
 #include <csb/snakeboard/parameters_yaml.h>
 #include <yaml-cpp/yaml.h>
 
+#include "csb/geometry.h"
 #include "csb/yaml_file.h"
 
 namespace csb::controller {
-namespace {
-constexpr double kGravity = 9.81;  // m/s^2
-}  // namespace
 
 namespace {
 

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <csb/geometry.h>
 #include <csb/snakeboard/turning.h>
 
 namespace csb::controller {
 namespace {
-
-double Wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 constexpr double kHipYawRange = 0.38;  // rad, inside the joint's +-0.39
 constexpr double kMaxPadSlip = 0.3;    // rad: beyond this the pad reading is not believed
@@ -46,10 +45,10 @@ void RidePlanner::AverageOverCycle(const board_state_t& b, double dt) {
     theta_d_unwrapped_ = last_theta_d_ = theta_d;
     have_heading_ = true;
   }
-  theta_unwrapped_ += Wrap(b.theta - last_theta_);
+  theta_unwrapped_ += WrapAngle(b.theta - last_theta_);
   last_theta_ = b.theta;
   // The reference is unwrapped next to the heading, so that a turn of many revolutions compares like with like.
-  theta_d_unwrapped_ += Wrap(theta_d - last_theta_d_);
+  theta_d_unwrapped_ += WrapAngle(theta_d - last_theta_d_);
   last_theta_d_ = theta_d;
   if (dt <= 0) return;
   const int window = static_cast<int>(std::lround(2.0 * M_PI / Frequency(b.speed) / dt));
@@ -67,7 +66,7 @@ void RidePlanner::PathErrors(double* heading_error, double* rate_error, double* 
   const double period = 2.0 * M_PI / s_.frequency;
   tracking_ = path_.Track(lateral_.mean(), position_y_.mean(), lateral_.rate(), position_y_.rate(),
                           speed_ * (0.5 * period + kSteeringLead));
-  *heading_error = Wrap(heading_.mean() - tracking_.heading);
+  *heading_error = WrapAngle(heading_.mean() - tracking_.heading);
   *rate_error = heading_.rate() - tracking_.curvature * speed_;
   // Left of the path (e > 0): turn right, as on the paper's x_d(y).
   *lateral_term = std::clamp(s_.k_lateral * tracking_.cross_track + s_.d_lateral * tracking_.cross_track_rate,
@@ -97,7 +96,8 @@ double RidePlanner::Offset(const board_state_t& b, double dt, bool active) {
   } else if (active && (cmd_.heading_loop || cmd_.lateral_loop)) {
     double heading_error = heading_.mean() - heading_d_.mean();
     const double rate_error = heading_.rate() - heading_d_.rate();
-    const double v = b.speed >= 0 ? std::max(b.speed, s_.steering_speed_min) : std::min(b.speed, -s_.steering_speed_min);
+    const double v =
+        b.speed >= 0 ? std::max(b.speed, s_.steering_speed_min) : std::min(b.speed, -s_.steering_speed_min);
     if (cmd_.lateral_loop) {
       // Signed distance of the board to the left of the desired path (direction desired_heading).
       const double nx = -std::sin(cmd_.desired_heading);
@@ -218,7 +218,7 @@ void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, con
   const double curvature =
       b.speed > 0.1 ? std::tan(c) / s_.half_axle_distance : (turn.valid ? turn.curvature : 0.0);
   const bool lean = active && cmd_.lean;
-  ref->lean = lean ? std::clamp(snakeboard::LeanAngle(b.speed, curvature, 9.81), -s_.lean_max, s_.lean_max) : 0.0;
+  ref->lean = lean ? std::clamp(snakeboard::LeanAngle(b.speed, curvature, kGravity), -s_.lean_max, s_.lean_max) : 0.0;
 
   debug->phase = phase_;
   debug->amplitude = amplitude_;

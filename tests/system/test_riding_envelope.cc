@@ -66,13 +66,26 @@ void ExpectUpright(const ScenarioRun& r, double duration) {
   EXPECT_NEAR(r.metrics["time"].as<double>(), duration, 0.02);
 }
 
+// Mean within 0.03 m/s of `speed` over the last 10 s, RMS error <= 0.05 m/s.
+void ExpectHoldsSpeed(const ScenarioRun& r, double speed) {
+  ASSERT_TRUE(r.metrics);
+  EXPECT_NEAR(r.metrics["mean_speed_last_10s"].as<double>(), speed, 0.03);
+  EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
+}
+
+// 30 s of the incline scenario at `slope` (rad, positive uphill), asked for `speed`: upright, speed held.
+void ExpectHoldsSpeedOnSlope(const std::string& slope, double speed) {
+  const ScenarioRun r =
+      RunScenario("incline", {"--slope=" + slope, "--speed", std::to_string(speed), "--duration", "30"});
+  ExpectUpright(r, 30.0);
+  ExpectHoldsSpeed(r, speed);
+}
+
 // From rest to 1 m/s: mean within 3 % of the command over the last 10 s of 40, RMS error <= 0.05 m/s.
 TEST(RidingEnvelope, ReachesAndHoldsOneMetrePerSecondFromRest) {
   const ScenarioRun r = RunScenario("velocity", {"--speed", "1.0", "--duration", "40"});
   ExpectUpright(r, 40.0);
-  ASSERT_TRUE(r.metrics);
-  EXPECT_NEAR(r.metrics["mean_speed_last_10s"].as<double>(), 1.0, 0.03);
-  EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
+  ExpectHoldsSpeed(r, 1.0);
 }
 
 // Rise to 90 % of 0.5 m/s in at most 10 s.
@@ -145,37 +158,21 @@ TEST(RidingEnvelope, CircleAtPointEightHoldsTheHeading) {
 
 // One degree up at 0.3 m/s and down at 0.5 m/s (braking against the slope).
 TEST(RidingEnvelope, HoldsPointThreeUpOneDegree) {
-  const ScenarioRun r = RunScenario("incline", {"--slope", "0.0175", "--speed", "0.3", "--duration", "30"});
-  ExpectUpright(r, 30.0);
-  ASSERT_TRUE(r.metrics);
-  EXPECT_NEAR(r.metrics["mean_speed_last_10s"].as<double>(), 0.3, 0.03);
-  EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
+  ExpectHoldsSpeedOnSlope("0.0175", 0.3);
 }
 
 TEST(RidingEnvelope, HoldsPointFiveDownOneDegree) {
-  const ScenarioRun r = RunScenario("incline", {"--slope", "-0.0175", "--speed", "0.5", "--duration", "30"});
-  ExpectUpright(r, 30.0);
-  ASSERT_TRUE(r.metrics);
-  EXPECT_NEAR(r.metrics["mean_speed_last_10s"].as<double>(), 0.5, 0.03);
-  EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
+  ExpectHoldsSpeedOnSlope("-0.0175", 0.5);
 }
 
 // Inside the envelope: 0.3 m/s up 0.003 rad, 0.5 m/s down 0.006 rad, braking against the slope's pull (a rider that
 // does not brake gains 0.06 m/s^2 there, 1.8 m/s in the run).
 TEST(RidingEnvelope, HoldsPointThreeUpAGentleSlope) {
-  const ScenarioRun r = RunScenario("incline", {"--slope", "0.003", "--speed", "0.3", "--duration", "30"});
-  ExpectUpright(r, 30.0);
-  ASSERT_TRUE(r.metrics);
-  EXPECT_NEAR(r.metrics["mean_speed_last_10s"].as<double>(), 0.3, 0.03);
-  EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
+  ExpectHoldsSpeedOnSlope("0.003", 0.3);
 }
 
 TEST(RidingEnvelope, BrakesToPointFiveDownAGentleSlope) {
-  const ScenarioRun r = RunScenario("incline", {"--slope=-0.006", "--speed", "0.5", "--duration", "30"});
-  ExpectUpright(r, 30.0);
-  ASSERT_TRUE(r.metrics);
-  EXPECT_NEAR(r.metrics["mean_speed_last_10s"].as<double>(), 0.5, 0.03);
-  EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
+  ExpectHoldsSpeedOnSlope("-0.006", 0.5);
 }
 
 // A 10 N s push on the pelvis (Cassie's lateral, along the board) while riding at 0.5 m/s is ridden out.
