@@ -164,12 +164,11 @@ void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, con
   } else if (std::fabs(b.speed) < s_.stop_speed) {
     braking_to_rest_ = false;
   }
-  const bool active = ride;
   const bool speed_loop = (ride && cmd_.speed_loop) || braking_to_rest_;
   const double desired_speed = ride ? DesiredSpeed() : 0.0;
 
   AverageOverCycle(b, dt);
-  const double c = Offset(b, dt, active);  // inactive: back to straight at the slew rate
+  const double c = Offset(b, dt, ride);  // inactive: back to straight at the slew rate
   double a_target = 0.0;
   // Without the speed loop the gait stops and the board coasts on its momentum; the steering goes on.
   if (speed_loop) {
@@ -199,7 +198,7 @@ void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, con
   const double slip_alpha = dt > 0 ? dt / (s_.pad_slip_tau + dt) : 0.0;
   const double phi[2] = {front == 0 ? b.phi_f : b.phi_b, front == 0 ? b.phi_b : b.phi_f};
   for (int leg = 0; leg < 2; ++leg) {
-    const double slip = active ? phi[leg] - b.psi - hip_yaw[leg] : 0.0;
+    const double slip = ride ? phi[leg] - b.psi - hip_yaw[leg] : 0.0;
     pad_slip_[leg] += slip_alpha * (std::clamp(slip, -kMaxPadSlip, kMaxPadSlip) - pad_slip_[leg]);
   }
   ref->hip_yaw[front] = std::clamp(c + gait.front * sn - pad_slip_[front], -kHipYawRange, kHipYawRange);
@@ -217,7 +216,7 @@ void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, con
   const snakeboard::TurnGeometry turn = snakeboard::Turn(phi_b_filtered_, phi_f_filtered_, s_.half_axle_distance);
   const double curvature =
       b.speed > 0.1 ? std::tan(c) / s_.half_axle_distance : (turn.valid ? turn.curvature : 0.0);
-  const bool lean = active && cmd_.lean;
+  const bool lean = ride && cmd_.lean;
   ref->lean = lean ? std::clamp(snakeboard::LeanAngle(b.speed, curvature, kGravity), -s_.lean_max, s_.lean_max) : 0.0;
 
   debug->phase = phase_;
