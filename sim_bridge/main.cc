@@ -13,7 +13,7 @@
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
 
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 #include "scene_builder.h"
 #include "sim_config.h"
 #include "sim_loop.h"

@@ -18,7 +18,7 @@
 #include <csb/motor_command_t.hpp>
 #include <csb/robot_output_t.hpp>
 
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 #include "sensor_model.h"
 #include "state_snapshot.h"
 

@@ -12,7 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 #include "csb/robot_emulator/robot_emulator.h"
 #include "sim_config.h"
 

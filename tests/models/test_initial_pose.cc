@@ -1,6 +1,6 @@
 // SolveStandingPose on the three scenes: loops closed, feet flat on the pads, board on its wheels; then Cassie,
 // held by a joint PD on its motors, stays standing on the passive board.
-#include "initial_pose.h"
+#include "csb/cassie_board_sim/initial_pose.h"
 
 #include <gtest/gtest.h>
 

@@ -16,7 +16,7 @@
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/process/child_process.h>
 
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 #include "joint_pd_hold.h"
 
 namespace {

@@ -1,6 +1,6 @@
 // Sweep variations of the scene: the foot-pad friction the contacts really use, and the board's mass, with the
 // robot still standing on the pads afterwards; absurd values refused.
-#include "model_variation.h"
+#include "csb/cassie_board_sim/model_variation.h"
 
 #include <cmath>
 #include <memory>
@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 
 namespace csb {
 namespace {

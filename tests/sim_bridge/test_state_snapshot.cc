@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 
 namespace csb {
 namespace {

@@ -11,7 +11,7 @@
 #include <csb/controller/controller_config.h>
 #include <csb/ground_truth_t.hpp>
 
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 
 namespace csb::testing {
 

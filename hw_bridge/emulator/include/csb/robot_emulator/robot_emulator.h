@@ -19,7 +19,7 @@
 #include <csb/ground_truth_t.hpp>
 #include <csb/robot_output_t.hpp>
 
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 #include "csb/cassie_robot_input.h"
 #include "csb/hw_bridge/board_can_protocol.h"
 #include "csb/hw_bridge/cassie_out.h"

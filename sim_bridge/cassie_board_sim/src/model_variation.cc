@@ -1,4 +1,4 @@
-#include "model_variation.h"
+#include "csb/cassie_board_sim/model_variation.h"
 
 #include <cmath>
 

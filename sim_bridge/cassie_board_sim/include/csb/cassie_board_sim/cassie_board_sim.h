@@ -16,7 +16,7 @@
 #include <csb/mujoco/mujoco_handles.h>
 #include <csb/robot_output_t.hpp>
 
-#include "model_variation.h"
+#include "csb/cassie_board_sim/model_variation.h"
 
 namespace csb {
 

@@ -1,11 +1,11 @@
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 
 #include <cmath>
 #include <string_view>
 
 #include <csb/geometry.h>
 
-#include "initial_pose.h"
+#include "csb/cassie_board_sim/initial_pose.h"
 
 namespace csb {
 namespace {

@@ -1,4 +1,4 @@
-#include "initial_pose.h"
+#include "csb/cassie_board_sim/initial_pose.h"
 
 #include <ceres/ceres.h>
 
