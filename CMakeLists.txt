@@ -22,14 +22,14 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CsbDependencies)
+include(CsbTesting)
 
 enable_testing()
 
-# Where the processes find models/ when run from the build tree; installed binaries use --model-dir.
+# Where the processes find models/ when run from the build tree; the installed launcher (tools/launcher) finds them
+# in share/cassie_snakeboard/models and passes the scene to sim_bridge with --scene.
 set(CSB_MODEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
 
 foreach(dir lcmtypes common estimator controller sim_bridge hw_bridge tools tests)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

@@ -12,21 +12,17 @@ add_library(csb_estimator
   src/state_estimator.cc
 )
 target_include_directories(csb_estimator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(csb_estimator PUBLIC csb_common Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(csb_estimator PUBLIC csb_common Eigen3::Eigen PRIVATE csb_yaml_file)
 set(CSB_ESTIMATOR_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config/estimator.yaml CACHE INTERNAL "default estimator config")
 
-# Real leg kinematics and the process, once the reduced Cassie model library is in the build.
-if(TARGET csb_cassie_model)
-  add_library(csb_estimator_cassie src/cassie_leg_kinematics.cc)
-  target_link_libraries(csb_estimator_cassie PUBLIC csb_estimator csb_cassie_model)
-endif()
+# Real leg kinematics, from the reduced Cassie model.
+add_library(csb_estimator_cassie src/cassie_leg_kinematics.cc)
+target_link_libraries(csb_estimator_cassie PUBLIC csb_estimator csb_cassie_model)
 
 # LCM adapters and the process loops.
 add_library(csb_estimator_lcm src/lcm_adapters.cc src/sample_pipeline.cc src/estimator_loop.cc src/truth_relay_loop.cc)
 target_link_libraries(csb_estimator_lcm PUBLIC csb_estimator csb_lcm_util csb_lcmtypes lcm::lcm)
 
-if(TARGET csb_estimator_cassie)
-  add_executable(estimator main.cc)
-  target_link_libraries(estimator PRIVATE csb_estimator_cassie csb_estimator_lcm CLI11::CLI11)
-  target_compile_definitions(estimator PRIVATE CSB_ESTIMATOR_CONFIG="${CSB_ESTIMATOR_CONFIG}")
-endif()
+add_executable(estimator main.cc)
+target_link_libraries(estimator PRIVATE csb_estimator_cassie csb_estimator_lcm CLI11::CLI11)
+target_compile_definitions(estimator PRIVATE CSB_ESTIMATOR_CONFIG="${CSB_ESTIMATOR_CONFIG}")

@@ -16,7 +16,7 @@ add_library(csb_hw_bridge
   src/hw_bridge.cc
   src/packet_json.cc)
 target_include_directories(csb_hw_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(csb_hw_bridge PUBLIC csb_common csb_lcm_util csb_lcmtypes lcm::lcm PRIVATE yaml-cpp)
+target_link_libraries(csb_hw_bridge PUBLIC csb_common csb_lcm_util csb_lcmtypes lcm::lcm PRIVATE csb_yaml_file)
 
 set(CSB_HW_BRIDGE_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config/hw_bridge.yaml CACHE INTERNAL "hw_bridge supervisor config")
 
@@ -27,6 +27,4 @@ target_compile_definitions(hw_bridge PRIVATE CSB_HW_BRIDGE_DEFAULT_CONFIG="${CSB
 add_executable(cassie_packet cassie_packet_main.cc)
 target_link_libraries(cassie_packet PRIVATE csb_hw_bridge CLI11::CLI11)
 
-if(TARGET csb_sim_bridge)
-  add_subdirectory(emulator)
-endif()
+add_subdirectory(emulator)

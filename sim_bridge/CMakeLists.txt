@@ -4,7 +4,7 @@ add_subdirectory(cassie_board_sim)
 add_library(csb_sim_bridge sensor_model.cc sim_config.cc sim_loop.cc scene_builder.cc state_snapshot.cc)
 target_include_directories(csb_sim_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(csb_sim_bridge PUBLIC csb_cassie_board_sim csb_lcm_util csb_lcmtypes csb_mujoco mujoco::mujoco
-                      PRIVATE yaml-cpp)
+                      PRIVATE csb_yaml_file)
 
 # The live viewer (--viewer): MuJoCo's rendering in a GLFW window, fed by the loop's StateSnapshot.
 add_library(csb_sim_viewer viewer.cc)

@@ -6,29 +6,27 @@ add_executable(pd_hold pd_hold/main.cc)
 target_link_libraries(pd_hold PRIVATE csb_pd_hold csb_lcm_util CLI11::CLI11)
 install(TARGETS pd_hold RUNTIME DESTINATION bin)
 
-if(TARGET controller AND TARGET sim_bridge AND TARGET estimator)
-  add_library(csb_scenario scenario/scenario.cc scenario/contact_figures.cc scenario/run_metrics.cc
-    scenario/report_directory.cc scenario/scenario_runner.cc scenario/speed_steps.cc scenario/scenario_spec_file.cc
-    scenario/mission_player.cc)
-  target_include_directories(csb_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
-  target_link_libraries(csb_scenario PUBLIC csb_lcm_util csb_process csb_common csb_lcmtypes csb_path_planning
-                        PRIVATE yaml-cpp)
+add_library(csb_scenario scenario/scenario.cc scenario/contact_figures.cc scenario/run_metrics.cc
+  scenario/report_directory.cc scenario/scenario_runner.cc scenario/speed_steps.cc scenario/scenario_spec_file.cc
+  scenario/mission_player.cc)
+target_include_directories(csb_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
+target_link_libraries(csb_scenario PUBLIC csb_lcm_util csb_process csb_common csb_lcmtypes csb_path_planning
+                      PRIVATE csb_yaml_file)
 
-  add_executable(scenario scenario/main.cc)
-  target_compile_definitions(scenario PRIVATE
-    CSB_BUILD_DIR="${CMAKE_BINARY_DIR}" CSB_MODEL_DIR="${CSB_MODEL_DIR}"
-    CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/controller/config/controller.yaml"
-    CSB_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot")
-  target_link_libraries(scenario PRIVATE csb_scenario CLI11::CLI11)
-  add_dependencies(scenario controller sim_bridge estimator)
-  install(TARGETS scenario RUNTIME DESTINATION bin)
-  install(DIRECTORY scenario/specs/ DESTINATION share/csb/specs FILES_MATCHING PATTERN "*.yaml")
+add_executable(scenario scenario/main.cc)
+target_compile_definitions(scenario PRIVATE
+  CSB_BUILD_DIR="${CMAKE_BINARY_DIR}" CSB_MODEL_DIR="${CSB_MODEL_DIR}"
+  CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/controller/config/controller.yaml"
+  CSB_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot")
+target_link_libraries(scenario PRIVATE csb_scenario CLI11::CLI11)
+add_dependencies(scenario controller sim_bridge estimator)
+install(TARGETS scenario RUNTIME DESTINATION bin)
+install(DIRECTORY scenario/specs/ DESTINATION share/csb/specs FILES_MATCHING PATTERN "*.yaml")
 
-  # mission: a spec's operator part against the running stack (simulated or real).
-  add_executable(mission mission/main.cc)
-  target_link_libraries(mission PRIVATE csb_scenario CLI11::CLI11)
-  install(TARGETS mission RUNTIME DESTINATION bin)
-endif()
+# mission: a spec's operator part against the running stack (simulated or real).
+add_executable(mission mission/main.cc)
+target_link_libraries(mission PRIVATE csb_scenario CLI11::CLI11)
+install(TARGETS mission RUNTIME DESTINATION bin)
 
 # identify: the simplified snakeboard model's parameters fitted to a logged run (Ceres).
 add_library(csb_identify identify/board_trajectory.cc identify/shape_track.cc identify/window_prediction.cc
@@ -42,20 +40,14 @@ install(TARGETS identify RUNTIME DESTINATION bin)
 add_subdirectory(fault_proxy)
 add_subdirectory(operator)
 add_subdirectory(teleop)
-if(TARGET sim_bridge AND TARGET controller AND TARGET estimator)
-  add_subdirectory(launcher)
-endif()
+add_subdirectory(launcher)
+add_subdirectory(snakeboard_sim)
 
 # render: a logged run drawn offscreen with MuJoCo into an MP4 (GLFW for the OpenGL context, ffmpeg to encode).
-find_package(glfw3 QUIET)
-if(glfw3_FOUND)
-  add_library(csb_render render/qpos_frames.cc render/offscreen_renderer.cc render/video_encoder.cc
-    render/report_scene.cc)
-  target_include_directories(csb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
-  target_link_libraries(csb_render PUBLIC mujoco::mujoco csb_mujoco glfw csb_common csb_lcmtypes lcm::lcm PRIVATE yaml-cpp)
-  add_executable(render render/main.cc)
-  target_link_libraries(render PRIVATE csb_render CLI11::CLI11)
-  install(TARGETS render RUNTIME DESTINATION bin)
-else()
-  message(STATUS "No GLFW (libglfw3-dev): tools/render is not built")
-endif()
+add_library(csb_render render/qpos_frames.cc render/offscreen_renderer.cc render/video_encoder.cc
+  render/report_scene.cc)
+target_include_directories(csb_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
+target_link_libraries(csb_render PUBLIC mujoco::mujoco csb_mujoco glfw csb_common csb_lcmtypes lcm::lcm PRIVATE yaml-cpp)
+add_executable(render render/main.cc)
+target_link_libraries(render PRIVATE csb_render CLI11::CLI11)
+install(TARGETS render RUNTIME DESTINATION bin)

@@ -1,7 +1,5 @@
 #include "csb/estimator/estimator_config.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include "csb/yaml_file.h"
 
 #include <cmath>
@@ -10,134 +8,77 @@
 namespace csb::estimator {
 namespace {
 
-class FieldReader {
- public:
-  FieldReader(const YAML::Node& root, std::string source) : root_(root), source_(std::move(source)) {}
+Eigen::Vector3d Vector3(const YamlFile& r, const std::string& key) {
+  const auto a = r.Numbers<3>(key);
+  return {a[0], a[1], a[2]};
+}
 
-  YAML::Node Node(const std::string& section, const std::string& key) const {
-    const YAML::Node parent = section.empty() ? root_ : root_[section];
-    if (!parent || !parent.IsMap()) Fail(section, "", "missing section");
-    const YAML::Node node = parent[key];
-    if (!node) Fail(section, key, "missing field");
-    return node;
-  }
-
-  double Number(const std::string& section, const std::string& key) const {
-    double value = 0.0;
-    try {
-      value = Node(section, key).as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(section, key, "not a number");
-    }
-    if (!std::isfinite(value)) Fail(section, key, "not finite");
-    return value;
-  }
-
-  double Positive(const std::string& section, const std::string& key) const {
-    const double value = Number(section, key);
-    if (value <= 0.0) Fail(section, key, "must be > 0");
-    return value;
-  }
-
-  Eigen::Vector3d Vector3(const std::string& section, const std::string& key) const {
-    const YAML::Node node = Node(section, key);
-    if (!node.IsSequence() || node.size() != 3) Fail(section, key, "must be a list of 3 numbers");
-    Eigen::Vector3d out;
-    for (int i = 0; i < 3; ++i) {
-      try {
-        out[i] = node[i].as<double>();
-      } catch (const YAML::Exception&) {
-        Fail(section, key, "must be a list of 3 numbers");
-      }
-      if (!std::isfinite(out[i])) Fail(section, key, "not finite");
-    }
-    return out;
-  }
-
-  [[noreturn]] void Fail(const std::string& section, const std::string& key, const std::string& why) const {
-    std::string field = section.empty() ? key : (key.empty() ? section : section + "." + key);
-    throw ConfigError(source_ + ": " + field + ": " + why);
-  }
-
- private:
-  YAML::Node root_;
-  std::string source_;
-};
-
-BoardGeometry ReadBoard(const FieldReader& r) {
+BoardGeometry ReadBoard(const YamlFile& r) {
   BoardGeometry b;
-  b.half_length = r.Positive("board", "half_length");
-  b.wheel_radius = r.Positive("board", "wheel_radius");
-  b.wheel_track = r.Positive("board", "wheel_track");
-  b.contact_point_height = r.Number("board", "contact_point_height");
+  b.half_length = r.Positive("board.half_length");
+  b.wheel_radius = r.Positive("board.wheel_radius");
+  b.wheel_track = r.Positive("board.wheel_track");
+  b.contact_point_height = r.Number("board.contact_point_height");
   return b;
 }
 
-BoardFilterNoise ReadBoardNoise(const FieldReader& r) {
+BoardFilterNoise ReadBoardNoise(const YamlFile& r) {
   const std::string s = "board_filter";
   BoardFilterNoise n;
-  n.wheel_speed = r.Positive(s, "wheel_speed_std");
-  n.no_slip_lateral = r.Positive(s, "no_slip_lateral_std");
-  n.gyro = r.Positive(s, "gyro_std");
-  n.gyro_bias_walk = r.Positive(s, "gyro_bias_walk");
-  n.acceleration = r.Positive(s, "acceleration_std");
-  n.yaw_acceleration = r.Positive(s, "yaw_acceleration_std");
-  n.pad_encoder = r.Positive(s, "pad_encoder_std");
-  n.pad_acceleration = r.Positive(s, "pad_acceleration_std");
-  n.odometry_drift_per_sqrt_metre = r.Positive(s, "odometry_drift_per_sqrt_metre");
+  n.wheel_speed = r.Positive(s + ".wheel_speed_std");
+  n.no_slip_lateral = r.Positive(s + ".no_slip_lateral_std");
+  n.gyro = r.Positive(s + ".gyro_std");
+  n.gyro_bias_walk = r.Positive(s + ".gyro_bias_walk");
+  n.acceleration = r.Positive(s + ".acceleration_std");
+  n.yaw_acceleration = r.Positive(s + ".yaw_acceleration_std");
+  n.pad_encoder = r.Positive(s + ".pad_encoder_std");
+  n.pad_acceleration = r.Positive(s + ".pad_acceleration_std");
+  n.odometry_drift_per_sqrt_metre = r.Positive(s + ".odometry_drift_per_sqrt_metre");
   return n;
 }
 
-PelvisFilterNoise ReadPelvisNoise(const FieldReader& r) {
+PelvisFilterNoise ReadPelvisNoise(const YamlFile& r) {
   const std::string s = "pelvis_filter";
   PelvisFilterNoise n;
-  n.gyro = r.Positive(s, "gyro_std");
-  n.accel = r.Positive(s, "accel_std");
-  n.gyro_bias_walk = r.Positive(s, "gyro_bias_walk");
-  n.accel_bias_walk = r.Positive(s, "accel_bias_walk");
-  n.foot_velocity = r.Positive(s, "foot_velocity_std");
-  n.foot_position = r.Positive(s, "foot_position_std");
-  n.foot_heading = r.Positive(s, "foot_heading_std");
-  n.imu_tilt = r.Positive(s, "imu_tilt_std");
-  n.innovation_gate = r.Positive(s, "innovation_gate");
-  n.initial_attitude_std = r.Positive(s, "initial_attitude_std");
-  n.initial_velocity_std = r.Positive(s, "initial_velocity_std");
-  n.initial_position_std = r.Positive(s, "initial_position_std");
-  n.initial_gyro_bias_std = r.Positive(s, "initial_gyro_bias_std");
-  n.initial_accel_bias_std = r.Positive(s, "initial_accel_bias_std");
+  n.gyro = r.Positive(s + ".gyro_std");
+  n.accel = r.Positive(s + ".accel_std");
+  n.gyro_bias_walk = r.Positive(s + ".gyro_bias_walk");
+  n.accel_bias_walk = r.Positive(s + ".accel_bias_walk");
+  n.foot_velocity = r.Positive(s + ".foot_velocity_std");
+  n.foot_position = r.Positive(s + ".foot_position_std");
+  n.foot_heading = r.Positive(s + ".foot_heading_std");
+  n.imu_tilt = r.Positive(s + ".imu_tilt_std");
+  n.innovation_gate = r.Positive(s + ".innovation_gate");
+  n.initial_attitude_std = r.Positive(s + ".initial_attitude_std");
+  n.initial_velocity_std = r.Positive(s + ".initial_velocity_std");
+  n.initial_position_std = r.Positive(s + ".initial_position_std");
+  n.initial_gyro_bias_std = r.Positive(s + ".initial_gyro_bias_std");
+  n.initial_accel_bias_std = r.Positive(s + ".initial_accel_bias_std");
   return n;
+}
+
+EstimatorConfig ReadEstimatorConfig(const YamlFile& r) {
+  if (!r.root().IsMap()) r.Fail("", "top level must be a map");
+  EstimatorConfig c;
+  c.board = ReadBoard(r);
+  c.board_noise = ReadBoardNoise(r);
+  c.pelvis_noise = ReadPelvisNoise(r);
+  c.imu_position_in_pelvis = Vector3(r, "robot.imu_position_in_pelvis");
+  c.pelvis_yaw_offset = r.Number("robot.pelvis_yaw_offset");
+  c.contact_deflection_threshold = r.Positive("robot.contact_deflection_threshold");
+  c.initial_board_pose = Vector3(r, "start.board_pose");
+  c.stale_timeout = r.Positive("health.stale_timeout");
+  c.max_velocity_std = r.Positive("health.max_velocity_std");
+  return c;
 }
 
 }  // namespace
 
 EstimatorConfig ParseEstimatorConfig(const std::string& yaml_text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(source_name + ": not valid YAML: " + e.what());
-  }
-  if (!root.IsMap()) throw ConfigError(source_name + ": top level must be a map");
-  const FieldReader r(root, source_name);
-  EstimatorConfig c;
-  c.board = ReadBoard(r);
-  c.board_noise = ReadBoardNoise(r);
-  c.pelvis_noise = ReadPelvisNoise(r);
-  c.imu_position_in_pelvis = r.Vector3("robot", "imu_position_in_pelvis");
-  c.pelvis_yaw_offset = r.Number("robot", "pelvis_yaw_offset");
-  c.contact_deflection_threshold = r.Positive("robot", "contact_deflection_threshold");
-  c.initial_board_pose = r.Vector3("start", "board_pose");
-  c.stale_timeout = r.Positive("health", "stale_timeout");
-  c.max_velocity_std = r.Positive("health", "max_velocity_std");
-  return c;
+  return ReadEstimatorConfig(YamlFile::Parse(yaml_text, source_name));
 }
 
-EstimatorConfig LoadEstimatorConfig(const std::string& path) {
-  const YAML::Node root = LoadYamlFile<ConfigError>(path);
-  std::stringstream text;
-  text << root;
-  return ParseEstimatorConfig(text.str(), path);
-}
+EstimatorConfig LoadEstimatorConfig(const std::string& path) { return ReadEstimatorConfig(YamlFile::Load(path)); }
 
 std::string DescribeConfig(const EstimatorConfig& c) {
   std::ostringstream o;

@@ -11,11 +11,9 @@ if(NOT CSB_SANITIZE)
   list(APPEND CASSIE_MODEL_TESTS test_no_allocation)
 endif()
 foreach(test ${CASSIE_MODEL_TESTS})
-  add_executable(cassie_model_${test} ${test}.cc)
-  target_link_libraries(cassie_model_${test} PRIVATE csb_cassie_model csb_mujoco GTest::gtest_main GTest::gmock)
-  target_compile_definitions(cassie_model_${test} PRIVATE CSB_MODEL_DIR="${CSB_MODEL_DIR}")
-  target_include_directories(cassie_model_${test} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
-  gtest_discover_tests(cassie_model_${test} TEST_PREFIX cassie_model. DISCOVERY_TIMEOUT 30)
+  csb_add_gtest(cassie_model_${test} SOURCES ${test}.cc LIBS csb_cassie_model csb_mujoco GTest::gmock
+                DEFINES CSB_MODEL_DIR="${CSB_MODEL_DIR}" INCLUDES ${CMAKE_SOURCE_DIR}/tests/support
+                PREFIX cassie_model.)
 endforeach()
 
 add_executable(bench_cassie_model bench_cassie_model.cc)

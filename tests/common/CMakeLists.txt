@@ -1,5 +1,4 @@
-# The header-only basics of common/include (csb/geometry.h) and the MuJoCo holders of common/mujoco.
-add_executable(test_common test_geometry.cc test_mujoco_handles.cc test_hip_yaw_range.cc)
-target_compile_definitions(test_common PRIVATE CSB_MODEL_DIR="${CSB_MODEL_DIR}")
-target_link_libraries(test_common PRIVATE csb_common csb_mujoco GTest::gtest_main)
-gtest_discover_tests(test_common TEST_PREFIX common.)
+# The basics of common/include (csb/geometry.h, the config reader csb/yaml_file.h) and the MuJoCo holders of
+# common/mujoco.
+csb_add_gtest(test_common SOURCES test_geometry.cc test_mujoco_handles.cc test_hip_yaw_range.cc test_yaml_file.cc
+              LIBS csb_common csb_mujoco csb_yaml_file DEFINES CSB_MODEL_DIR="${CSB_MODEL_DIR}" PREFIX common.)

@@ -49,18 +49,16 @@ function(csb_add_fuzz_target name)
 endfunction()
 
 # --- hw_bridge: the robot's UDP protocol, the board's CAN protocol, the supervisor ---
-if(TARGET csb_hw_bridge)
-  csb_add_fuzz_target(robot_datagram SOURCES fuzz_robot_datagram.cc LIBS csb_hw_bridge
-                      DEFINES CSB_HW_BRIDGE_CONFIG="${CSB_HW_BRIDGE_CONFIG}")
-  csb_add_fuzz_target(cassie_user_in SOURCES fuzz_cassie_user_in.cc LIBS csb_hw_bridge)
-  csb_add_fuzz_target(sequence_header SOURCES fuzz_sequence_header.cc LIBS csb_hw_bridge)
-  csb_add_fuzz_target(board_can SOURCES fuzz_board_can.cc LIBS csb_hw_bridge)
-  csb_add_fuzz_target(datagram_to_json SOURCES fuzz_datagram_to_json.cc LIBS csb_hw_bridge)
-  csb_add_fuzz_target(json_to_datagram SOURCES fuzz_json_to_datagram.cc LIBS csb_hw_bridge DICT yaml.dict)
-  csb_add_fuzz_target(safety_supervisor SOURCES fuzz_safety_supervisor.cc LIBS csb_hw_bridge
-                      DEFINES CSB_HW_BRIDGE_CONFIG="${CSB_HW_BRIDGE_CONFIG}")
-  csb_add_fuzz_target(supervisor_config SOURCES fuzz_supervisor_config.cc LIBS csb_hw_bridge DICT yaml.dict)
-endif()
+csb_add_fuzz_target(robot_datagram SOURCES fuzz_robot_datagram.cc LIBS csb_hw_bridge
+                    DEFINES CSB_HW_BRIDGE_CONFIG="${CSB_HW_BRIDGE_CONFIG}")
+csb_add_fuzz_target(cassie_user_in SOURCES fuzz_cassie_user_in.cc LIBS csb_hw_bridge)
+csb_add_fuzz_target(sequence_header SOURCES fuzz_sequence_header.cc LIBS csb_hw_bridge)
+csb_add_fuzz_target(board_can SOURCES fuzz_board_can.cc LIBS csb_hw_bridge)
+csb_add_fuzz_target(datagram_to_json SOURCES fuzz_datagram_to_json.cc LIBS csb_hw_bridge)
+csb_add_fuzz_target(json_to_datagram SOURCES fuzz_json_to_datagram.cc LIBS csb_hw_bridge DICT yaml.dict)
+csb_add_fuzz_target(safety_supervisor SOURCES fuzz_safety_supervisor.cc LIBS csb_hw_bridge
+                    DEFINES CSB_HW_BRIDGE_CONFIG="${CSB_HW_BRIDGE_CONFIG}")
+csb_add_fuzz_target(supervisor_config SOURCES fuzz_supervisor_config.cc LIBS csb_hw_bridge DICT yaml.dict)
 
 # --- the LCM messages the processes subscribe to, decoded as their subscriptions do ---
 foreach(type robot_output_t motor_command_t board_sensors_t robot_state_t board_state_t operator_command_t
@@ -70,27 +68,15 @@ foreach(type robot_output_t motor_command_t board_sensors_t robot_state_t board_
 endforeach()
 
 # --- handlers of decoded messages and config loaders of the processes ---
-if(TARGET csb_estimator_lcm)
-  csb_add_fuzz_target(truth_to_states SOURCES fuzz_truth_to_states.cc LIBS csb_estimator_lcm)
-endif()
-if(TARGET csb_estimator)
-  csb_add_fuzz_target(estimator_config SOURCES fuzz_estimator_config.cc LIBS csb_estimator DICT yaml.dict)
-endif()
-if(TARGET csb_estimator_cassie AND TARGET csb_estimator_lcm)
-  csb_add_fuzz_target(state_estimator SOURCES fuzz_state_estimator.cc LIBS csb_estimator_cassie csb_estimator_lcm
-                      DEFINES CSB_ESTIMATOR_CONFIG="${CSB_ESTIMATOR_CONFIG}"
-                              CSB_REDUCED_URDF="${CSB_MODEL_DIR}/cassie_reduced.urdf")
-endif()
-if(TARGET csb_controller)
-  csb_add_fuzz_target(controller_config SOURCES fuzz_controller_config.cc LIBS csb_controller DICT yaml.dict)
-  csb_add_fuzz_target(controller_safety SOURCES fuzz_controller_safety.cc LIBS csb_controller)
-endif()
-if(TARGET csb_sim_bridge)
-  csb_add_fuzz_target(sensor_noise_config SOURCES fuzz_sensor_noise_config.cc LIBS csb_sim_bridge DICT yaml.dict)
-endif()
+csb_add_fuzz_target(truth_to_states SOURCES fuzz_truth_to_states.cc LIBS csb_estimator_lcm)
+csb_add_fuzz_target(estimator_config SOURCES fuzz_estimator_config.cc LIBS csb_estimator DICT yaml.dict)
+csb_add_fuzz_target(state_estimator SOURCES fuzz_state_estimator.cc LIBS csb_estimator_cassie csb_estimator_lcm
+                    DEFINES CSB_ESTIMATOR_CONFIG="${CSB_ESTIMATOR_CONFIG}"
+                            CSB_REDUCED_URDF="${CSB_MODEL_DIR}/cassie_reduced.urdf")
+csb_add_fuzz_target(controller_config SOURCES fuzz_controller_config.cc LIBS csb_controller DICT yaml.dict)
+csb_add_fuzz_target(controller_safety SOURCES fuzz_controller_safety.cc LIBS csb_controller)
+csb_add_fuzz_target(sensor_noise_config SOURCES fuzz_sensor_noise_config.cc LIBS csb_sim_bridge DICT yaml.dict)
 
 # Writes the seed inputs of every corpus (run by hand after a format change: fuzz_make_seeds <corpus root>).
-if(TARGET csb_hw_bridge)
-  add_executable(fuzz_make_seeds make_seeds.cc)
-  target_link_libraries(fuzz_make_seeds PRIVATE csb_hw_bridge csb_lcmtypes)
-endif()
+add_executable(fuzz_make_seeds make_seeds.cc)
+target_link_libraries(fuzz_make_seeds PRIVATE csb_hw_bridge csb_lcmtypes)

@@ -68,7 +68,7 @@ TEST(SupervisorConfig, NegativeLimitsAndZeroTripSamplesAreRejected) {
 TEST(SupervisorConfig, AMissingFileIsAClearError) {
   std::string error;
   EXPECT_FALSE(LoadSupervisorConfig("/nonexistent/hw_bridge.yaml", &error));
-  EXPECT_NE(error.find("cannot read config file '/nonexistent/hw_bridge.yaml'"), std::string::npos) << error;
+  EXPECT_NE(error.find("/nonexistent/hw_bridge.yaml: cannot read the file"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -1,7 +1,3 @@
-add_executable(test_checked_subscription test_checked_subscription.cc)
-target_link_libraries(test_checked_subscription PRIVATE csb_lcm_util GTest::gtest_main)
-gtest_discover_tests(test_checked_subscription TEST_PREFIX lcm_util.)
-
-add_executable(test_latency_histogram test_latency_histogram.cc)
-target_link_libraries(test_latency_histogram PRIVATE csb_lcm_util GTest::gtest_main)
-gtest_discover_tests(test_latency_histogram TEST_PREFIX lcm_util.)
+foreach(test test_checked_subscription test_latency_histogram)
+  csb_add_gtest(${test} SOURCES ${test}.cc LIBS csb_lcm_util PREFIX lcm_util.)
+endforeach()

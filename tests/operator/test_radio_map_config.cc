@@ -63,7 +63,7 @@ TEST(RadioMapConfig, AMissingFileIsAClearError) {
     LoadRadioMapConfig("/nonexistent/operator.yaml");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot read config file '/nonexistent/operator.yaml'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/operator.yaml: cannot read the file"), std::string::npos);
   }
 }
 

@@ -1,3 +1,1 @@
-add_executable(test_child_process test_child_process.cc)
-target_link_libraries(test_child_process PRIVATE csb_process GTest::gtest_main)
-gtest_discover_tests(test_child_process TEST_PREFIX process.)
+csb_add_gtest(test_child_process SOURCES test_child_process.cc LIBS csb_process PREFIX process.)

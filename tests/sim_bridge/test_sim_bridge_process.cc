@@ -195,7 +195,8 @@ TEST(SimBridgeProcess, BadStartupInputIsAClearErrorNotACrash) {
   const std::string broken = WriteTempFile("broken_scene.xml", "<mujoco><worldbody><body name='pelvis'></worldbody>");
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--scene", broken}, "bad_scene_broken"), "cannot load '" + broken);
   const std::string cfg = WriteTempFile("bad_config.yaml", "sensors:\n  enabled: true\n");
-  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--config", cfg}, "bad_config"), "missing field");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--config", cfg}, "bad_config"),
+                "sensors.motor_encoder_resolution: missing");
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--config", "/nonexistent/sim.yaml"}, "bad_config_missing"),
                 "/nonexistent/sim.yaml");
 }

@@ -2,24 +2,13 @@
 # package); every test is named tools.*. The scripts run on Debian's interpreter, which carries numpy and matplotlib.
 
 # The snakeboard parameters' YAML section written by tools/identify.
-add_executable(tools_parameters_yaml_tests parameters_yaml_test.cc)
-target_link_libraries(tools_parameters_yaml_tests PRIVATE csb_snakeboard_yaml GTest::gtest_main)
-gtest_discover_tests(tools_parameters_yaml_tests TEST_PREFIX "tools." DISCOVERY_TIMEOUT 30)
+csb_add_gtest(tools_parameters_yaml_tests SOURCES test_parameters_yaml.cc LIBS csb_snakeboard_yaml PREFIX tools.)
 
 # Scenario spec files (tools/scenario/specs/) and their parser.
-if(TARGET csb_scenario)
-  add_executable(tools_scenario_spec_file_tests scenario_spec_file_test.cc)
-  target_compile_definitions(tools_scenario_spec_file_tests PRIVATE
-                             CSB_SPEC_DIR="${PROJECT_SOURCE_DIR}/tools/scenario/specs")
-  target_link_libraries(tools_scenario_spec_file_tests PRIVATE csb_scenario GTest::gtest_main)
-  gtest_discover_tests(tools_scenario_spec_file_tests TEST_PREFIX "tools." DISCOVERY_TIMEOUT 30)
-endif()
+csb_add_gtest(tools_scenario_spec_file_tests SOURCES test_scenario_spec_file.cc LIBS csb_scenario
+  DEFINES CSB_SPEC_DIR="${PROJECT_SOURCE_DIR}/tools/scenario/specs" PREFIX tools.)
 
-find_program(CSB_TOOLS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(NOT CSB_TOOLS_PYTHON)
-  message(STATUS "No /usr/bin/python3: the tools' tests are not added")
-  return()
-endif()
+find_program(CSB_TOOLS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
 set(tools_test_env
   CSB_SOURCE_DIR=${PROJECT_SOURCE_DIR}

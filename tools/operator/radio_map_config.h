@@ -2,8 +2,9 @@
 // control, the stick deadband, the speed and turn limits and the publishing rate. Every field is required.
 #pragma once
 
-#include <stdexcept>
 #include <string>
+
+#include "csb/config_error.h"
 
 namespace csb::operator_radio {
 
@@ -28,9 +29,7 @@ struct RadioMapConfig {
   double heading_rate_max = 0.4;  // rad/s at full right stick
 };
 
-struct ConfigError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using ConfigError = csb::ConfigError;  // "FILE: KEY: REASON"
 
 // Throws ConfigError naming the file, the key and the reason (missing, wrong type, out of range, two controls on
 // one channel, channel 8: the safe-torque-off switch, which stays hw_bridge's).

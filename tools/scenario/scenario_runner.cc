@@ -22,6 +22,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <csb/channels.h>
+#include <csb/yaml_file.h>
 #include <csb/lcm_util/checked_subscription.h>
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/lcm_util/status_publisher.h>
@@ -91,10 +92,12 @@ std::string Fmt(double v) {
   return buf;
 }
 
-// A copy of the controller config with the scenario's friction coefficient.
+// A copy of the controller config with the scenario's friction coefficient, scaled by the config's margin.
 std::string WriteControllerConfig(const RunnerOptions& o, const ScenarioSpec& spec) {
-  YAML::Node cfg = YAML::LoadFile(o.controller_config);
-  cfg["contact"]["friction_coefficient"] = spec.friction_coefficient * 0.75;  // the controller keeps a margin
+  const YamlFile file = YamlFile::Load(o.controller_config);
+  const double margin = file.Number("contact.friction_margin", 0.1, 1.0);
+  YAML::Node cfg = YAML::Clone(file.root());
+  cfg["contact"]["friction_coefficient"] = spec.friction_coefficient * margin;
   std::string urdf = cfg["urdf_path"].as<std::string>();
   if (!urdf.empty() && urdf[0] != '/') {
     const size_t slash = o.controller_config.find_last_of('/');

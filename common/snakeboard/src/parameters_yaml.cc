@@ -1,13 +1,10 @@
 #include "csb/snakeboard/parameters_yaml.h"
 
-#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <utility>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
+#include "csb/yaml_file.h"
 
 namespace csb::snakeboard {
 namespace {
@@ -18,46 +15,43 @@ std::vector<std::pair<const char*, double Parameters::*>> Fields() {
           {"incline", &Parameters::incline}};
 }
 
-std::string ApplySection(const YAML::Node& section, Parameters* params) {
-  if (!section || !section.IsMap()) return "no \"snakeboard:\" map in the file";
+void ApplySection(const YamlFile& r, Parameters* params) {
+  const YAML::Node section = r.Section("snakeboard");
   Parameters result = *params;
   for (const auto& entry : section) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = "snakeboard." + entry.first.as<std::string>();
     bool known = false;
     for (const auto& [name, member] : Fields()) {
-      if (key != name) continue;
+      if (key != std::string("snakeboard.") + name) continue;
       known = true;
-      try {
-        result.*member = entry.second.as<double>();
-      } catch (const YAML::Exception&) {
-        return "snakeboard." + key + " is not a number";
-      }
+      result.*member = r.Number(key);
     }
-    if (!known) return "unknown key snakeboard." + key + " (known: m, l, J, Jr, Jw, g, incline)";
+    if (!known) r.Fail(key, "unknown key (known: m, l, J, Jr, Jw, g, incline)");
   }
   const std::string invalid = ValidateParameters(result);
-  if (!invalid.empty()) return invalid;
+  if (!invalid.empty()) r.Fail("snakeboard", invalid);
   *params = result;
-  return "";
+}
+
+// The error of applying the file `read` returns, empty on success.
+template <class Read>
+std::string Checked(Read read, Parameters* params) {
+  try {
+    ApplySection(read(), params);
+    return "";
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
 }
 
 }  // namespace
 
 std::string ParseParametersYaml(const std::string& text, Parameters* params) {
-  try {
-    return ApplySection(YAML::Load(text)["snakeboard"], params);
-  } catch (const YAML::Exception& e) {
-    return std::string("not valid YAML: ") + e.what();
-  }
+  return Checked([&] { return YamlFile::Parse(text, "snakeboard parameters"); }, params);
 }
 
 std::string LoadParametersYaml(const std::string& path, Parameters* params) {
-  std::ifstream in(path);
-  if (!in) return "cannot read '" + path + "'";
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string error = ParseParametersYaml(text.str(), params);
-  return error.empty() ? "" : path + ": " + error;
+  return Checked([&] { return YamlFile::Load(path); }, params);
 }
 
 std::string ParametersYamlSection(const Parameters& params) {

@@ -39,6 +39,7 @@ struct BalanceTarget {
 
 struct ContactSettings {
   double friction_coefficient;    // mu used by the QP (kept below the true pad friction)
+  double friction_margin;         // share of a surface's true mu the QP assumes: the scenario runner's scaling
   double normal_force_min;        // N, keeps every point loaded
   double normal_force_max;        // N
 };

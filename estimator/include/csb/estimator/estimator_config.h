@@ -3,15 +3,13 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <stdexcept>
 #include <string>
+
+#include "csb/config_error.h"
 
 namespace csb::estimator {
 
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using ConfigError = csb::ConfigError;  // "FILE: KEY: REASON"
 
 // Geometry of the snakeboard, as in models/snakeboard.xml.
 struct BoardGeometry {

@@ -36,8 +36,9 @@ struct SupervisorConfig {
   double max_command_torque = 500;     // |torque| beyond this marks a command out of range (not clamped)
 };
 
-// Parses YAML text; std::nullopt with the reason in *error (a missing or negative field names itself).
-std::optional<SupervisorConfig> ParseSupervisorConfig(const std::string& yaml_text, std::string* error);
+// Parses YAML text; std::nullopt with the reason in *error, "SOURCE: KEY: REASON" (csb/config_error.h).
+std::optional<SupervisorConfig> ParseSupervisorConfig(const std::string& yaml_text, std::string* error,
+                                                      const std::string& source = "hw_bridge config");
 std::optional<SupervisorConfig> LoadSupervisorConfig(const std::string& path, std::string* error);
 
 // One line per field, for the start-up log.

@@ -15,9 +15,9 @@
 
 namespace csb::snakeboard {
 
-// Overrides *params with the keys of the "snakeboard:" section of the YAML file at path. Returns an error sentence
-// (missing file, no section, unknown key, non-number, or values ValidateParameters() refuses), empty on success;
-// *params is unchanged on error.
+// Overrides *params with the keys of the "snakeboard:" section of the YAML file at path. Returns the error,
+// "FILE: KEY: REASON" (csb/config_error.h: missing file, no section, unknown key, non-number, or values
+// ValidateParameters() refuses), empty on success; *params is unchanged on error.
 std::string LoadParametersYaml(const std::string& path, Parameters* params);
 
 // The same, from YAML text.

@@ -1,4 +1,4 @@
-#include "csb/snakeboard/csv_writer.h"
+#include "csv_writer.h"
 
 #include <cstdio>
 

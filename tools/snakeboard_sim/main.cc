@@ -5,9 +5,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "csb/snakeboard/csv_writer.h"
-#include "csb/snakeboard/plot_runner.h"
-#include "csb/snakeboard/sim_flags.h"
+#include "csv_writer.h"
+#include "plot_runner.h"
+#include "sim_flags.h"
 
 namespace sb = csb::snakeboard;
 

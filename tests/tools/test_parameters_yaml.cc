@@ -30,9 +30,10 @@ TEST(ParametersYaml, KeysLeftOutKeepTheCallersValues) {
 TEST(ParametersYaml, BadInputIsRefusedAndLeavesTheParameters) {
   const Parameters before;
   Parameters p;
-  EXPECT_NE(ParseParametersYaml("ride:\n  kv: 3\n", &p).find("no \"snakeboard:\""), std::string::npos);
-  EXPECT_NE(ParseParametersYaml("snakeboard:\n  mass: 3\n", &p).find("unknown key snakeboard.mass"), std::string::npos);
-  EXPECT_NE(ParseParametersYaml("snakeboard:\n  l: wide\n", &p).find("snakeboard.l is not a number"),
+  EXPECT_NE(ParseParametersYaml("ride:\n  kv: 3\n", &p).find("snakeboard: missing"), std::string::npos);
+  EXPECT_NE(ParseParametersYaml("snakeboard:\n  mass: 3\n", &p).find("snakeboard.mass: unknown key"),
+            std::string::npos);
+  EXPECT_NE(ParseParametersYaml("snakeboard:\n  l: wide\n", &p).find("snakeboard.l: not a number"),
             std::string::npos);
   EXPECT_FALSE(ParseParametersYaml("snakeboard:\n  J: -1\n  l: 0.1\n", &p).empty());
   EXPECT_FALSE(ParseParametersYaml("snakeboard: [1, 2\n", &p).empty());

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "csb/snakeboard/csv_writer.h"
+#include "csv_writer.h"
 
 namespace csb::snakeboard {
 namespace {

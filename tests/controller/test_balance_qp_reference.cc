@@ -112,7 +112,7 @@ double RelativeDifference(const Eigen::VectorXd& a, const Eigen::VectorXd& refer
 // with a tiny trust region at a cost up to twice the optimum, and from a start perturbed off the optimum it does
 // not return to it to 1e-6. So the reference is used two ways: from a cold start Ceres must never find a lower
 // cost than the QP, and started at the QP's solution it must find no descent and stay there. Optimality itself
-// is certified by the KKT tests (active_set_qp_test.cc).
+// is certified by the KKT tests (test_active_set_qp.cc).
 TEST(BalanceQpReference, CeresFindsNoBetterPointOnRandomContactGeometries) {
   std::mt19937 rng(1234);
   const BalanceQpWeights weights = testing::TeachingWeights();

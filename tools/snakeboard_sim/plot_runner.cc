@@ -1,4 +1,4 @@
-#include "csb/snakeboard/plot_runner.h"
+#include "plot_runner.h"
 
 #include <spawn.h>
 #include <sys/wait.h>

@@ -1,4 +1,4 @@
-#include "csb/snakeboard/sim_flags.h"
+#include "sim_flags.h"
 
 #include <cmath>
 
