@@ -104,7 +104,7 @@ def make_fig7(sim, out, half_length):
         ax.plot(run["t"], run["x"], label="drive gait")
         ax.plot(passive["t"], passive["x"], "--", label="no gait (rolls with gravity)")
         ax.set_xlabel("t [s]")
-        ax.set_ylabel("x [m] (uphill +)")
+        ax.set_ylabel(f"x [m] (+x {slope_of_x})")
         ax.grid(True, alpha=0.3)
         ax.legend()
     fig.suptitle("Simplified snakeboard on an incline (eq. 26), drive gait a = (0.7, -0.3, 0.3), w = 2 rad/s")
