@@ -25,7 +25,8 @@ target:
   com_offset: [0.0, 0.0]        # m, board frame
 
 contact:
-  friction_coefficient: 0.6     # below the pads' true friction (models/snakeboard.xml) for margin
+  friction_coefficient: 0.6     # the margin's share of the pads' true friction, 0.8 (models/snakeboard.xml)
+  friction_margin: 0.75         # share of a surface's true friction the QP assumes (the scenario runner's mu)
   normal_force_min: 20          # N per point
   normal_force_max: 400         # N per point
 
