@@ -2,7 +2,7 @@
 
 board:                        # geometry of models/snakeboard.xml
   half_length: 0.135          # l, board centre to each pad pivot, m
-  wheel_radius: 0.035         # m
+  wheel_radius: 0.034         # m, rolling radius: the 0.035 m spheres sink 2 mm into the ground and touch it half-way
   wheel_track: 0.16           # distance between the two wheels of an axle, m
   contact_point_height: 0.11  # foot contact-point centres above the ground when on the pads: pad top 0.09 + 0.02, m
 
