@@ -8,14 +8,8 @@
 
 namespace csb::estimator::test_support {
 
-inline BoardGeometry TestBoardGeometry() {
-  BoardGeometry g;
-  g.half_length = 0.135;
-  g.wheel_radius = 0.035;
-  g.wheel_track = 0.16;
-  g.contact_point_height = 0.11;
-  return g;
-}
+// The shipped config's board: the sensor readings below are those of the board the filter believes in.
+inline BoardGeometry TestBoardGeometry() { return LoadEstimatorConfig(CSB_ESTIMATOR_CONFIG_PATH).board; }
 
 // Rigid planar motion with both no-slip constraints met: given the board-frame forward speed u of the centre,
 // w = u (tan phi_f + tan phi_b) / 2 and omega = u (tan phi_f - tan phi_b) / (2 l).
