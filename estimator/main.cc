@@ -1,8 +1,10 @@
 // estimator: robot and board state from raw sensors over LCM (or ground truth relayed with --from-truth).
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
@@ -30,13 +32,25 @@ int main(int argc, char** argv) {
   std::string urdf = csb::cassie_model::DefaultReducedUrdfPath();
   bool from_truth = false;
   std::string input_prefix;
+  std::vector<double> initial_pose;
   app.add_option("--lcm-url", url, "LCM URL");
   app.add_option("--config", config_path, "estimator YAML")->check(CLI::ExistingFile);
   app.add_option("--urdf", urdf, "reduced Cassie URDF")->check(CLI::ExistingFile);
   app.add_flag("--from-truth", from_truth, "republish the simulator's ground truth instead of estimating");
   app.add_option("--input-channel-prefix", input_prefix,
                  "read <prefix>CASSIE_OUTPUT and <prefix>BOARD_SENSORS (a fault-injection proxy in between)");
+  // The board's position is dead-reckoned from its start: it must be where the simulator or the robot put it.
+  app.add_option("--initial-pose", initial_pose, "board start pose X,Y,HEADING (m, m, rad; world) instead of the "
+                 "config's start.board_pose")
+      ->delimiter(',')
+      ->expected(3);
   CLI11_PARSE(app, argc, argv);
+  for (double v : initial_pose) {
+    if (!(std::fabs(v) <= 1e4)) {
+      std::fprintf(stderr, "estimator: --initial-pose: each of X,Y,HEADING must be finite, within +-1e4\n");
+      return 2;
+    }
+  }
 
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
@@ -48,7 +62,8 @@ int main(int argc, char** argv) {
     return relay.Run(&g_stop, 2.0);
   }
   try {
-    const csb::estimator::EstimatorConfig config = csb::estimator::LoadEstimatorConfig(config_path);
+    csb::estimator::EstimatorConfig config = csb::estimator::LoadEstimatorConfig(config_path);
+    if (!initial_pose.empty()) config.initial_board_pose << initial_pose[0], initial_pose[1], initial_pose[2];
     const csb::cassie_model::CassieModel model = csb::cassie_model::CassieModel::FromUrdfFile(urdf);
     std::fprintf(stderr, "estimator: config %s\n%s", config_path.c_str(),
                  csb::estimator::DescribeConfig(config).c_str());

@@ -126,12 +126,36 @@ bool CassieBoardSim::ResetToStandingPose(std::string* error) {
     return false;
   }
   mju_zero(data_->qvel, model_->nv);
+  PlaceStanceAtStartPose();
   TiltStanceOntoSlope();
   mj_forward(model_.get(), data_.get());  // stands for mj_step1 of the first step
   CaptureFootForces();
   step_count_ = 0;
   psi_offset_ = WrapAngle(PelvisYaw() - BoardYaw());
   return true;
+}
+
+// The stance is solved with the board's centre above the origin, heading as in the keyframe: robot and board are
+// turned together about the vertical through the board's centre and moved with it, on the still level ground
+// (a slope's tilt comes after, about world x through the origin, and carries them onto the tilted plane).
+void CassieBoardSim::PlaceStanceAtStartPose() {
+  if (!has_start_pose_) return;
+  const double turn = start_heading_ - BoardYaw();
+  const mjtNum yaw[4] = {std::cos(0.5 * turn), 0.0, 0.0, std::sin(0.5 * turn)};
+  const mjtNum centre[3] = {data_->qpos[index_.board_qpos], data_->qpos[index_.board_qpos + 1], 0.0};
+  for (const int adr : {index_.pelvis_qpos, index_.board_qpos}) {
+    mjtNum* pos = data_->qpos + adr;
+    mjtNum from_centre[3], turned[3];
+    mju_sub3(from_centre, pos, centre);
+    mju_rotVecQuat(turned, from_centre, yaw);
+    pos[0] = start_x_ + turned[0];
+    pos[1] = start_y_ + turned[1];
+    pos[2] = turned[2];
+    mjtNum quat[4];
+    mju_mulQuat(quat, yaw, pos + 3);
+    mju_copy4(pos + 3, quat);
+  }
+  mj_forward(model_.get(), data_.get());
 }
 
 // The stance is solved on level ground with the board's centre above the origin; the ground plane passes through the

@@ -51,6 +51,13 @@ class CassieBoardSim {
     return true;
   }
 
+  // Where the board starts: its centre at (x, y) and its heading (rad, world), Cassie turned and moved with it
+  // about the board's centre. Call before ResetToStandingPose. Without it the scene's: (0, 0), heading pi/2.
+  void SetStartPose(double x, double y, double heading) {
+    start_x_ = x, start_y_ = y, start_heading_ = heading;
+    has_start_pose_ = true;
+  }
+
   // Gives the robot and the board a common velocity along the board axis (the paper's initial speeds), with the
   // wheels rolling. Call after ResetToStandingPose.
   void SetInitialSpeed(double speed);
@@ -77,6 +84,7 @@ class CassieBoardSim {
   CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex& index);
   double PelvisYaw() const;
   double BoardYaw() const;
+  void PlaceStanceAtStartPose();
   void TiltStanceOntoSlope();
 
   MjModelPtr model_;
@@ -84,6 +92,8 @@ class CassieBoardSim {
   SimIndex index_;
   int64_t step_count_ = 0;
   double slope_ = 0.0;       // rad, the ground's tilt about world x (ApplyVariation): the stance is tilted with it
+  bool has_start_pose_ = false;
+  double start_x_ = 0.0, start_y_ = 0.0, start_heading_ = 0.0;  // SetStartPose
   double psi_offset_ = 0.0;  // pelvis yaw minus board yaw in the nominal stance: psi is measured from it
   // Foot contact forces of the last constraint solve, captured inside Step() while contacts and forces agree.
   std::array<double, 3 * kNumContactPoints> foot_force_{};

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   bool no_noise = false, realtime = false, viewer = false;
   std::vector<double> push;
   double initial_speed = 0.0;
+  std::vector<double> initial_pose;
   app.add_option("--scene", scene, "MJCF scene file")->check(CLI::ExistingFile);
   app.add_option("--config", config, "sensor model YAML")->check(CLI::ExistingFile);
   app.add_option("--lcm-url", url, "LCM URL");
@@ -65,6 +66,11 @@ int main(int argc, char** argv) {
       ->check(FiniteIn(-1e4, 1e6));
   app.add_option("--initial-speed", initial_speed, "initial speed of robot and board along the board axis (m/s)")
       ->check(FiniteIn(-2.0, 2.0));
+  app.add_option("--initial-pose", initial_pose, "board start pose X,Y,HEADING (m, m, rad; world), Cassie on it "
+                 "(default: the scene's 0,0,1.5708)")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(FiniteIn(-1e4, 1e4));
   app.add_option("--give-up", options.lockstep_give_up_s, "lockstep: exit when no command comes for this long (s)")
       ->check(FiniteIn(0.1, 3600.0));
   csb::ModelVariation variation;
@@ -118,6 +124,7 @@ int main(int argc, char** argv) {
     scene = scene_out;
   }
   auto sim = csb::CassieBoardSim::Load(scene, &error);
+  if (sim && !initial_pose.empty()) sim->SetStartPose(initial_pose[0], initial_pose[1], initial_pose[2]);
   if (!sim || !sim->ApplyVariation(variation, &error) || !sim->ResetToStandingPose(&error)) {
     std::fprintf(stderr, "sim_bridge: %s\n", error.c_str());
     return 2;

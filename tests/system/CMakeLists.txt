@@ -59,7 +59,8 @@ if(TARGET scenario)
                              CSB_SPEC_DIR="${CMAKE_SOURCE_DIR}/tools/scenario/specs")
   target_link_libraries(test_paths PRIVATE csb_process yaml-cpp GTest::gtest_main)
   add_dependencies(test_paths scenario)
-  foreach(case FigureEightOfTwo3mCircles WaypointPathAlongWorldX InfeasibleSpecIsRefusedWithTheReason
+  foreach(case FigureEightOfTwo3mCircles WaypointPathAlongWorldX StartPoseAwayFromTheOriginAlongAnotherHeading
+               InfeasibleSpecIsRefusedWithTheReason
                BadSpecFileIsRefusedWithFileKeyAndReason)
     add_test(NAME system.paths.${case} COMMAND ${CSB_NETNS} $<TARGET_FILE:test_paths> --gtest_filter=Paths.${case})
     set_tests_properties(system.paths.${case} PROPERTIES TIMEOUT 900)
@@ -69,10 +70,23 @@ if(TARGET scenario)
              --gtest_filter=Seeds/RandomObstacleField.PassedWithClearanceToTheGoal/${seed})
     set_tests_properties(system.paths.RandomObstacleField.${seed} PROPERTIES TIMEOUT 900)
   endforeach()
-  # The figure-eight's cross-track target (RMS < 0.15 m) is not met yet: measured 0.279 m RMS, 0.634 m worst, upright,
-  # the end reached at 46.8 s. The follower steers on the position averaged over one gait period, half a period late,
-  # which leaves a steady offset on the circles. Kept at its target and not run; by hand:
-  # tests/run_in_netns.sh build/tests/system/test_paths --gtest_filter=Paths.FigureEightOfTwo3mCircles
+  # tools/mission against a stack started by hand (sim_bridge lockstep, estimator, controller): rides, then Ctrl-C.
+  add_executable(test_mission_live test_mission_live.cc)
+  target_compile_definitions(test_mission_live PRIVATE CSB_MISSION="$<TARGET_FILE:mission>"
+    CSB_SIM_BRIDGE="$<TARGET_FILE:sim_bridge>" CSB_ESTIMATOR="$<TARGET_FILE:estimator>"
+    CSB_CONTROLLER="$<TARGET_FILE:controller>"
+    CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/controller/config/controller.yaml")
+  target_link_libraries(test_mission_live PRIVATE csb_process csb_common csb_lcmtypes lcm::lcm GTest::gtest_main)
+  add_dependencies(test_mission_live mission sim_bridge estimator controller)
+  add_test(NAME system.mission.RidesTheSpecThenStandsOnCtrlC COMMAND ${CSB_NETNS} $<TARGET_FILE:test_mission_live>)
+  set_tests_properties(system.mission.RidesTheSpecThenStandsOnCtrlC PROPERTIES TIMEOUT 120)
+  # The figure-eight's cross-track target (RMS < 0.15 m, ground truth) is not met: 0.273 m RMS, 0.647 m worst, upright,
+  # the end reached at 46 s. The binding limit is the estimator's board heading, not the follower: the estimate
+  # drifts from the truth by 0.25 rad over the ride (0.0085 rad/s on the left circle, 0.004 rad/s on the right one,
+  # the same without sensor noise: a model error, not noise), so the dead-reckoned position is up to 0.9 m off and
+  # the board follows the path where the estimate puts it (0.08 m RMS in the estimated frame). With the state from
+  # ground truth (--from-truth) the same follower rides it at 0.022 m RMS, 0.046 m worst. Kept at its target and not
+  # run; by hand: tests/run_in_netns.sh build/tests/system/test_paths --gtest_filter=Paths.FigureEightOfTwo3mCircles
   set_tests_properties(system.paths.FigureEightOfTwo3mCircles PROPERTIES DISABLED TRUE)
 endif()
 

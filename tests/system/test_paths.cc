@@ -71,6 +71,20 @@ TEST(Paths, WaypointPathAlongWorldX) {
               r.metrics["goal_time_s"].as<double>());
 }
 
+// A start away from the scene's origin, heading south-east (not +y): sim_bridge places the board and Cassie there,
+// the estimator starts from the same pose, and a 3 m straight path from it is ridden to its end.
+TEST(Paths, StartPoseAwayFromTheOriginAlongAnotherHeading) {
+  const std::string spec = WriteSpec("start_pose",
+                                     "name: start_pose\nduration: 13\ninitial: {x: 1, y: -2, heading: -0.7854, speed: 0.4}\n"
+                                     "speed: 0.4\npath: [[1, -2], [3.1213, -4.1213]]\n");
+  const SpecRun r = RunSpec(spec, "start_pose");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  ExpectFollowedToTheEnd(r.metrics, 0.15);
+  std::printf("start at (1, -2) heading -pi/4: cross-track RMS %.3f m, worst %.3f m, end reached at %.1f s\n",
+              r.metrics["path_cross_track_rms"].as<double>(), r.metrics["path_cross_track_max"].as<double>(),
+              r.metrics["goal_time_s"].as<double>());
+}
+
 // 4 to 6 spheres of 0.15 to 0.25 m strewn between the start and a goal 6 m ahead, planned around and ridden.
 std::string RandomField(unsigned seed) {
   std::mt19937 rng(seed);

@@ -85,7 +85,8 @@ TEST(ScenarioSpecFile, BadFilesNameTheLineTheKeyAndTheReason) {
   EXPECT_NE(ErrorOf("path: [[0, 0], [0, 3]]\nheading: {law: sine}\n").find("exclude each other"), std::string::npos);
   EXPECT_NE(ErrorOf("heading: {law: spiral}\n").find("'spiral' is not one of constant | ramp | sine"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("initial: {x: 1}\n").find("initial.x: unknown key"), std::string::npos);
+  EXPECT_NE(ErrorOf("initial: {z: 1}\n").find("initial.z: unknown key"), std::string::npos);
+  EXPECT_EQ(ErrorOf("initial: {x: .inf}\n"), "test.yaml:1: initial.x: not a finite number: '.inf'");
   EXPECT_NE(ErrorOf("slope: 0.1\n").find("a slope needs scene: incline"), std::string::npos);
   EXPECT_NE(ErrorOf("speed: [[5, 0.3], [2, 0.6]]\n").find("increasing"), std::string::npos);
   EXPECT_NE(ErrorOf("pushes: [[1, 0.1, 0, 1, 0], [2, 0.1, 0, 1, 0]]\n").find("one push per run"), std::string::npos);
@@ -93,6 +94,22 @@ TEST(ScenarioSpecFile, BadFilesNameTheLineTheKeyAndTheReason) {
   EXPECT_NE(ErrorOf("").find("empty"), std::string::npos);
   EXPECT_NE(ErrorOf("- 1\n- 2\n").find("expected a mapping"), std::string::npos);
   EXPECT_THROW(LoadScenarioSpecFile("/nonexistent.yaml"), SpecError);
+}
+
+// The start pose moves the check of an obstacle on it, and a heading law starts from its heading.
+TEST(ScenarioSpecFile, StartPoseIsReadAndObstaclesOnItAreRefused) {
+  const ScenarioSpec s = ParseScenarioSpec("initial: {x: 2, y: -1, heading: 0, speed: 0.3}\n", "t.yaml");
+  EXPECT_EQ(s.initial_x, 2);
+  EXPECT_EQ(s.initial_y, -1);
+  EXPECT_EQ(s.initial_heading, 0);
+  EXPECT_EQ(s.initial_speed, 0.3);
+  EXPECT_EQ(s.heading_offset, 0) << "a constant heading law holds the start heading";
+  EXPECT_EQ(ParseScenarioSpec("initial: {heading: 0}\nheading: {offset: 1}\n", "t.yaml").heading_offset, 1);
+  EXPECT_EQ(ErrorOf("initial: {x: 2, y: -1}\nobstacles: [[2.1, -0.8, 0.1]]\n"),
+            "test.yaml:2: obstacles[0]: the obstacle overlaps the board's start pose at (2, -1) (it must stay 0.27 m "
+            "clear of it)");
+  EXPECT_NO_THROW(ParseScenarioSpec("initial: {x: 2, y: -1}\nobstacles: [[0.1, 0.2, 0.1]]\n", "t.yaml"))
+      << "the scene's origin is no longer the start";
 }
 
 TEST(ScenarioSpecFile, CornerTooTightForTheBoardIsRefusedWhenPrepared) {

@@ -126,8 +126,8 @@ void PreparePath(ScenarioSpec* s) {
     return;
   }
   path_planning::PlanRequest q;
-  q.start = {0, 0};
-  q.start_heading = M_PI / 2;
+  q.start = {s->initial_x, s->initial_y};
+  q.start_heading = s->initial_heading;
   q.goal = s->goal;
   q.speed = speed;
   q.limits = limits;
@@ -184,7 +184,8 @@ operator_command_t OperatorCommandAt(const ScenarioSpec& s, double t, const boar
   c.lateral_loop = s.heading_law == HeadingLaw::kConstant && along_y;
   c.heading_loop = !c.lateral_loop;
   double slope = 0.0, curvature = 0.0;
-  c.desired_lateral = DesiredLateral(s, board.y, &slope, &curvature);
+  // Along +y from a start off x = 0 the line held is the start's.
+  c.desired_lateral = DesiredLateral(s, board.y, &slope, &curvature) + (s.path_kind == PathKind::kNone ? s.initial_x : 0.0);
   c.desired_lateral_rate = slope * board.yd;
   if (c.lateral_loop) {
     // Along the path x_d(y) the heading is its tangent: pi/2 - atan(dx_d/dy), turning as the board moves along y.

@@ -34,6 +34,9 @@ struct ScenarioSpec {
   std::vector<std::pair<double, double>> speed_profile;
   double slope = 0.0;           // rad, ground tilt about world x; positive: uphill along the initial heading (+y)
   double initial_speed = 0.0;   // m/s along the board axis at t = 0
+  // The board's start pose (world m, rad): sim_bridge places the board and Cassie there and the estimator starts
+  // from it. The scene's own is (0, 0), heading pi/2 (+y).
+  double initial_x = 0.0, initial_y = 0.0, initial_heading = 1.5707963267948966;
   double board_mass = -1;       // kg, the simulated board; <= 0: as in the scene (3.3 kg)
   double turn_start_s = 15.0;   // circle: straight run before the turn
   double turn_rate = 0.2;       // circle: theta_d = turn_rate (t - turn_start) + pi/2

@@ -160,6 +160,14 @@ void StopAll(std::vector<RunProcess>& helpers) {
   for (auto& h : helpers) h.child->Wait(3);
 }
 
+// Any start but the scene's own (0, 0), heading pi/2, is passed on; the scene's is not named on the command line.
+bool HasStartPose(const ScenarioSpec& spec) {
+  return spec.initial_x != 0.0 || spec.initial_y != 0.0 || std::fabs(spec.initial_heading - M_PI / 2) > 1e-9;
+}
+std::string StartPose(const ScenarioSpec& spec) {
+  return Fmt(spec.initial_x) + "," + Fmt(spec.initial_y) + "," + Fmt(spec.initial_heading);
+}
+
 std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOptions& o, const std::string& scene) {
   std::vector<std::string> sim = {o.build_dir + "/sim_bridge/sim_bridge", o.realtime ? "--realtime" : "--lockstep",
                                   "--lcm-url", o.lcm_url, "--scene", scene,
@@ -171,6 +179,7 @@ std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOpt
   if (spec.board_mass > 0) sim.insert(sim.end(), {"--board-mass", Fmt(spec.board_mass)});
   if (spec.slope != 0.0) sim.insert(sim.end(), {"--slope", Fmt(spec.slope)});
   if (spec.initial_speed != 0.0) sim.insert(sim.end(), {"--initial-speed", Fmt(spec.initial_speed)});
+  if (HasStartPose(spec)) sim.insert(sim.end(), {"--initial-pose", StartPose(spec)});
   if (spec.push_start_s >= 0)
     sim.insert(sim.end(), {"--push", Fmt(spec.push_start_s) + "," + Fmt(spec.push_duration_s) + "," +
                                          Fmt(spec.push_force_x) + "," + Fmt(spec.push_force_y) + "," +
@@ -201,6 +210,8 @@ std::vector<RunProcess> StartHelpers(const ScenarioSpec& spec, const RunnerOptio
   }
   std::vector<std::string> est = {o.build_dir + "/estimator/estimator", "--lcm-url", o.lcm_url};
   if (o.from_truth) est.push_back("--from-truth");
+  // The estimator dead-reckons the board from where sim_bridge puts it.
+  if (HasStartPose(spec) && !o.from_truth) est.insert(est.end(), {"--initial-pose", StartPose(spec)});
   if (faults) est.insert(est.end(), {"--input-channel-prefix", "FAULT_"});
   helpers.push_back(Start("estimator", est, o.out_dir));
   const char* mode = spec.ride ? "ride" : "stand";

@@ -1,6 +1,7 @@
 #include "scenario_spec_file.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -12,6 +13,16 @@ namespace {
 
 // The board's footprint reaches this far from its centre (models/snakeboard.xml: the deck's half-length).
 constexpr double kBoardReach = 0.22;
+
+// A number as a reason quotes it: at most two decimals, no trailing zeros ("0", "1.5", "0.27").
+std::string Short(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", v);
+  std::string s = text;
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  return s == "-0" ? "0" : s;
+}
 
 class Reader {
  public:
@@ -153,6 +164,19 @@ void ReadPath(const Reader& r, const YAML::Node& p, ScenarioSpec* s) {
   for (const auto& row : rows) s->waypoints.push_back({row[0], row[1]});
 }
 
+// The start pose: sim_bridge and the estimator are started there. A heading law's offset follows the start heading
+// unless the spec sets it.
+void ReadInitial(const Reader& r, const YAML::Node& n, ScenarioSpec* s) {
+  r.OnlyKeys(n, "initial", {"x", "y", "heading", "speed"});
+  if (n["speed"]) s->initial_speed = r.Number(n["speed"], "initial.speed", 0.0, 1.5);
+  if (n["x"]) s->initial_x = r.Number(n["x"], "initial.x", -1000.0, 1000.0);
+  if (n["y"]) s->initial_y = r.Number(n["y"], "initial.y", -1000.0, 1000.0);
+  if (n["heading"]) {
+    s->initial_heading = r.Number(n["heading"], "initial.heading", -10 * M_PI, 10 * M_PI);
+    s->heading_offset = s->initial_heading;
+  }
+}
+
 void ReadObstacles(const Reader& r, const YAML::Node& n, ScenarioSpec* s) {
   const auto rows = r.Rows(n, "obstacles", 3, "[x, y, radius] (m)");
   s->obstacles.clear();
@@ -160,10 +184,10 @@ void ReadObstacles(const Reader& r, const YAML::Node& n, ScenarioSpec* s) {
     const std::string key = "obstacles[" + std::to_string(i) + "]";
     const Obstacle o{rows[i][0], rows[i][1], rows[i][2]};
     if (!(o.radius > 0) || o.radius > 5) r.Fail(n[i], key, "the radius must be in (0, 5] m");
-    const double gap = std::hypot(o.x, o.y) - o.radius;
+    const double gap = std::hypot(o.x - s->initial_x, o.y - s->initial_y) - o.radius;
     if (gap < kBoardReach + 0.05)
-      r.Fail(n[i], key, "the obstacle overlaps the board's start pose at (0, 0) (it must stay " +
-                            std::to_string(kBoardReach + 0.05).substr(0, 4) + " m clear of it)");
+      r.Fail(n[i], key, "the obstacle overlaps the board's start pose at (" + Short(s->initial_x) + ", " +
+                            Short(s->initial_y) + ") (it must stay " + Short(kBoardReach + 0.05) + " m clear of it)");
     s->obstacles.push_back(o);
   }
 }
@@ -200,10 +224,7 @@ ScenarioSpec FromNode(const YAML::Node& root, const std::string& source) {
   }
   if (root["duration"]) s.duration_s = r.Number(root["duration"], "duration", 0.01, 3600);
   ReadScene(r, root, &s);
-  if (root["initial"]) {
-    r.OnlyKeys(root["initial"], "initial", {"speed"});
-    if (root["initial"]["speed"]) s.initial_speed = r.Number(root["initial"]["speed"], "initial.speed", 0.0, 1.5);
-  }
+  if (root["initial"]) ReadInitial(r, root["initial"], &s);
   ReadSpeed(r, root, &s);
   if (root["drive"]) s.drive = r.Bool(root["drive"], "drive");
   if (root["ride"]) s.ride = r.Bool(root["ride"], "ride");
