@@ -4,6 +4,7 @@
 // board state (the estimator is gone).
 #include <signal.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -68,7 +69,9 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "mission: %s, %.1f s\n", spec.name.c_str(), spec.duration_s);
   int rc = 0;
   while (!player.over()) {
-    if (csb::HandleAvailable(&lcm, 20) < 0) {
+    errno = 0;
+    // Ctrl-C interrupts LCM's wait (EINTR): that is the operator stopping the mission, not LCM failing.
+    if (csb::HandleAvailable(&lcm, 20) < 0 && errno != EINTR) {
       player.Stop("LCM failed");
       rc = 3;
     }
