@@ -36,6 +36,11 @@ if(TARGET sim_bridge)
   target_compile_definitions(test_model_variation PRIVATE CSB_MODEL_DIR="${CSB_MODEL_DIR}")
   target_link_libraries(test_model_variation PRIVATE csb_sim_bridge GTest::gtest_main)
   gtest_discover_tests(test_model_variation TEST_PREFIX sim_bridge.)
+
+  add_executable(test_start_pose test_start_pose.cc)
+  target_compile_definitions(test_start_pose PRIVATE CSB_MODEL_DIR="${CSB_MODEL_DIR}")
+  target_link_libraries(test_start_pose PRIVATE csb_sim_bridge GTest::gtest_main)
+  gtest_discover_tests(test_start_pose TEST_PREFIX sim_bridge.)
 endif()
 
 if(TARGET sim_bridge)
