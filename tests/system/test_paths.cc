@@ -103,7 +103,8 @@ class RandomObstacleField : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(RandomObstacleField, PassedWithClearanceToTheGoal) {
   const std::string text = RandomField(GetParam());
-  const SpecRun r = RunSpec(WriteSpec("field_" + std::to_string(GetParam()), text), "field");
+  const std::string tag = "field_" + std::to_string(GetParam());  // one report directory per seed
+  const SpecRun r = RunSpec(WriteSpec(tag, text), tag);
   ASSERT_EQ(r.rc, 0) << text << r.log;
   const YAML::Node& m = r.metrics;
   EXPECT_FALSE(m["fell"].as<bool>());
