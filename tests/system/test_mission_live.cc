@@ -107,7 +107,9 @@ TEST_F(MissionLive, RidesTheSpecThenStandsOnCtrlC) {
   const std::string endless = WriteSpec("endless", "name: endless\nduration: 600\nspeed: 0.5\n");
   process::ChildProcess stopped({CSB_MISSION, endless}, File("stopped") + ".log");
   const int64_t commands_before = commands_;
-  HandleUntil(20, [&] { return commands_ > commands_before + 50 && last_command_.mode == operator_command_t::MODE_RIDE; });
+  HandleUntil(20, [&] {
+    return commands_ > commands_before + 50 && last_command_.mode == operator_command_t::MODE_RIDE;
+  });
   ASSERT_EQ(last_command_.mode, +operator_command_t::MODE_RIDE) << process::ReadFile(File("stopped") + ".log");
   stopped.Signal(SIGINT);
   HandleUntil(10, [&] { return !stopped.Running(); });

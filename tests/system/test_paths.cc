@@ -75,7 +75,8 @@ TEST(Paths, WaypointPathAlongWorldX) {
 // the estimator starts from the same pose, and a 3 m straight path from it is ridden to its end.
 TEST(Paths, StartPoseAwayFromTheOriginAlongAnotherHeading) {
   const std::string spec = WriteSpec("start_pose",
-                                     "name: start_pose\nduration: 13\ninitial: {x: 1, y: -2, heading: -0.7854, speed: 0.4}\n"
+                                     "name: start_pose\nduration: 13\n"
+                                     "initial: {x: 1, y: -2, heading: -0.7854, speed: 0.4}\n"
                                      "speed: 0.4\npath: [[1, -2], [3.1213, -4.1213]]\n");
   const SpecRun r = RunSpec(spec, "start_pose");
   ASSERT_EQ(r.rc, 0) << r.log;

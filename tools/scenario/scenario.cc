@@ -184,8 +184,8 @@ operator_command_t OperatorCommandAt(const ScenarioSpec& s, double t, const boar
   c.lateral_loop = s.heading_law == HeadingLaw::kConstant && along_y;
   c.heading_loop = !c.lateral_loop;
   double slope = 0.0, curvature = 0.0;
-  // Along +y from a start off x = 0 the line held is the start's.
-  c.desired_lateral = DesiredLateral(s, board.y, &slope, &curvature) + (s.path_kind == PathKind::kNone ? s.initial_x : 0.0);
+  c.desired_lateral = DesiredLateral(s, board.y, &slope, &curvature);
+  if (s.path_kind == PathKind::kNone) c.desired_lateral += s.initial_x;  // along +y: the line through the start
   c.desired_lateral_rate = slope * board.yd;
   if (c.lateral_loop) {
     // Along the path x_d(y) the heading is its tangent: pi/2 - atan(dx_d/dy), turning as the board moves along y.
