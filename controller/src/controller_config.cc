@@ -113,6 +113,15 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   c.safety.stale_state_ms = r.Number("safety.stale_state_ms", 0.5);
   c.safety.max_tilt_rad = r.Number("safety.max_tilt_rad", 0.01);
   c.safety.damping_gain = r.Number("safety.damping_gain", 0);
+  const std::string compensate = r.String("delay_compensation.enabled");
+  if (compensate != "true" && compensate != "false")
+    throw std::runtime_error(path + ": 'delay_compensation.enabled' must be true or false");
+  c.delay_compensation.enabled = compensate == "true";
+  c.delay_compensation.actuation_delay_ms = r.Number("delay_compensation.actuation_delay_ms", 0);
+  c.delay_compensation.transport_delay_ms = r.Number("delay_compensation.transport_delay_ms", 0);
+  if (c.delay_compensation.actuation_delay_ms + c.delay_compensation.transport_delay_ms > 50)
+    throw std::runtime_error(path + ": 'delay_compensation' delays above 50 ms in all: a prediction that far is "
+                             "no help to a balance loop");
   c.qp.max_iterations = r.Integer("qp.max_iterations", 1, kMaxQpIterations);
   RideSettings& ride = c.ride;
   ride.frequency = r.Number("ride.frequency", 0.1);

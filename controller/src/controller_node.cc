@@ -31,7 +31,8 @@ ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, in
       operator_sub_(lcm, channel::kOperatorCommand, [this](const operator_command_t& c) { OnOperator(c); }),
       mode_(initial_mode),
       timing_(timing),
-      pairing_(timing.board_wait_us) {
+      pairing_(timing.board_wait_us),
+      predictor_(config.delay_compensation) {
   c_ticks_ = status_.AddCounter("ticks");
   c_damping_ = status_.AddCounter("damping_ticks");
   c_qp_fallback_ = status_.AddCounter("qp_iteration_limit");
@@ -154,14 +155,15 @@ void ControllerNode::PublishDamping(int64_t sample_seq, int64_t utime, SafetyVer
   SetState(process_status_t::STATE_DAMPING, why == SafetyVerdict::kOk ? "operator: damping" : ToString(why));
 }
 
-void ControllerNode::Tick(const robot_state_t& s, const board_state_t* board, int64_t received_us) {
+void ControllerNode::Tick(const robot_state_t& measured, const board_state_t* board, int64_t received_us) {
   const int64_t start = MonotonicMicros();
+  const robot_state_t& s = predictor_.Predict(measured);  // over the delay to the torque (clock and seq kept)
   status_.Increment(c_ticks_);
   status_.Set(c_paired_, pairing_.paired());
   status_.Set(c_unpaired_, pairing_.unpaired());
   const bool have_board = board != nullptr;
   static const board_state_t kNoBoard{};
-  const board_state_t& board_state = have_board ? *board : kNoBoard;
+  const board_state_t& board_state = have_board ? predictor_.Predict(*board) : kNoBoard;
   last_stale_damping_us_ = -1;
   last_sample_seq_ = s.sample_seq;
   last_utime_ = s.utime;

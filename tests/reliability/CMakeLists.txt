@@ -18,7 +18,8 @@ if(TARGET scenario AND TARGET fault_proxy)
   add_dependencies(test_faults_in_the_loop scenario fault_proxy sim_bridge estimator controller)
   foreach(case VelocityScenarioWithTenPercentStateLoss StandRidesOutA20msStateBlackout
                VelocityRidesOutA20msStateBlackoutAtSpeed FrozenImuIsDetectedWithin50ms
-               StandWithAYawGyroBiasStaysWithinTheStandingBounds
+               StandWithAYawGyroBiasStaysWithinTheStandingBounds StandHoldsHeightWithA3msStateDelay
+               StandHoldsHeightWith3msDelayAnd1msJitter VelocityMeetsItsBoundsWith3msDelayAnd1msJitter
                KilledControllerZeroesTheTorquesAndARestartCommandsAgain
                KilledEstimatorBringsDampingWithin10msAndARestartCommandsAgain)
     # Wall-clock cases run under SCHED_FIFO where allowed, as the stack does on the robot's computer.

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <optional>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "fault_plan.h"
 #include "fault_proxy.h"
 #include "imu_faults.h"
+#include "lockstep_answers.h"
 
 namespace csb::fault_proxy {
 namespace {
@@ -122,6 +124,84 @@ TEST(HeldCommand, TheLastCommandIsHeldFor10msThenTheTorquesAreZero) {
   const motor_command_t zeroed = HeldCommand(last, 1'010'000, 2020);
   EXPECT_EQ(zeroed.mode, int8_t{motor_command_t::MODE_ZERO});
   for (double t : zeroed.torque) EXPECT_EQ(t, 0.0);
+}
+
+motor_command_t ControllerCommand(int64_t state_seq, double torque) {
+  motor_command_t c{};
+  c.utime = state_seq * 500;
+  c.sample_seq = state_seq;
+  c.command_seq = state_seq;
+  c.mode = motor_command_t::MODE_TORQUE;
+  for (double& t : c.torque) t = torque;
+  return c;
+}
+
+// A 3 ms delay in lockstep: sample 10 is answered with the controller's answer to state 4, the one released to it
+// at that sample, relabelled for sample 10; nothing else is taken for it.
+TEST(LockstepAnswers, EachSampleIsAnsweredWithTheAnswerToTheNewestReleasedState) {
+  LockstepAnswers answers;
+  // Before any state reached the controller, the robot has no input: zero torque, for that sample.
+  const std::optional<motor_command_t> first = answers.OnSample(0, 0, -1);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->mode, int8_t{motor_command_t::MODE_ZERO});
+  EXPECT_EQ(first->sample_seq, 0);
+  EXPECT_LT(first->command_seq, 0);
+
+  EXPECT_FALSE(answers.OnSample(10, 5000, 4).has_value());  // state 4 released: its answer is awaited
+  EXPECT_TRUE(answers.awaiting());
+  EXPECT_FALSE(answers.OnCommand(ControllerCommand(3, 1.0)).has_value());  // released with it, older
+  const std::optional<motor_command_t> a = answers.OnCommand(ControllerCommand(4, 2.0));
+  ASSERT_TRUE(a.has_value());
+  EXPECT_FALSE(answers.awaiting());
+  EXPECT_EQ(a->sample_seq, 10);
+  EXPECT_EQ(a->utime, 5000);
+  EXPECT_EQ(a->mode, int8_t{motor_command_t::MODE_TORQUE});
+  EXPECT_EQ(a->torque[0], 2.0);
+  EXPECT_LT(a->command_seq, 0);
+  // Its own answer, and a repeat of an answered sample (damping while stale), are not answers.
+  EXPECT_FALSE(answers.OnCommand(*a).has_value());
+  EXPECT_FALSE(answers.OnCommand(ControllerCommand(4, 9.0)).has_value());
+}
+
+// A gap in the jitter: no newer state reached the controller, so the robot holds its last input, and 10 ms after
+// it zeroes the torques, as it does for a missing command.
+TEST(LockstepAnswers, WithoutANewerStateTheLastAnswerIsHeldThenZeroed) {
+  LockstepAnswers answers;
+  EXPECT_FALSE(answers.OnSample(10, 5000, 4).has_value());
+  ASSERT_TRUE(answers.OnCommand(ControllerCommand(4, 2.0)).has_value());
+  const std::optional<motor_command_t> held = answers.OnSample(11, 5500, -1);
+  ASSERT_TRUE(held.has_value());
+  EXPECT_EQ(held->sample_seq, 11);
+  EXPECT_EQ(held->mode, int8_t{motor_command_t::MODE_TORQUE});
+  EXPECT_EQ(held->torque[5], 2.0);
+  // A state older than the newest handed on is dropped by the controller: not awaited either.
+  const std::optional<motor_command_t> still = answers.OnSample(29, 14500, -1);
+  ASSERT_TRUE(still.has_value());
+  EXPECT_EQ(still->mode, int8_t{motor_command_t::MODE_TORQUE});  // 9.5 ms after the last answer
+  const std::optional<motor_command_t> zeroed = answers.OnSample(30, 15000, -1);
+  ASSERT_TRUE(zeroed.has_value());
+  EXPECT_EQ(zeroed->mode, int8_t{motor_command_t::MODE_ZERO});
+  for (double t : zeroed->torque) EXPECT_EQ(t, 0.0);
+}
+
+// A message lost on the way (on a loaded machine, loopback multicast drops some): the simulator resends the
+// sample, and gets the answer again, or the held command if the controller's answer never came.
+TEST(LockstepAnswers, AResentSampleIsAnsweredAgainOrWithTheHeldCommand) {
+  LockstepAnswers answers;
+  EXPECT_FALSE(answers.OnSample(10, 5000, 4).has_value());
+  ASSERT_TRUE(answers.OnCommand(ControllerCommand(4, 2.0)).has_value());
+  const std::optional<motor_command_t> again = answers.OnResend(10);
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(again->sample_seq, 10);
+  EXPECT_EQ(again->torque[0], 2.0);
+  EXPECT_FALSE(answers.OnSample(11, 5500, 5).has_value());  // the controller's answer to state 5 is lost
+  const std::optional<motor_command_t> held = answers.OnResend(11);
+  ASSERT_TRUE(held.has_value());
+  EXPECT_FALSE(answers.awaiting());
+  EXPECT_EQ(held->sample_seq, 11);
+  EXPECT_EQ(held->utime, 5500);
+  EXPECT_EQ(held->torque[0], 2.0);
+  EXPECT_FALSE(answers.OnResend(3).has_value());  // a sample it never saw
 }
 
 TEST(MessageUtime, ReadsTheFirstFieldOfAnyStackMessage) {

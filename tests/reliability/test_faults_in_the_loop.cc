@@ -10,6 +10,8 @@
 #include <memory>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,13 @@
 
 namespace csb {
 namespace {
+
+// The delay cases test the compensated controller; CSB_DELAY_COMPENSATION=off runs them on the uncompensated one
+// (to measure what the compensation buys: they are expected to fail so).
+bool CompensationUnderTest() {
+  const char* v = std::getenv("CSB_DELAY_COMPENSATION");
+  return v == nullptr || std::string(v) != "off";
+}
 
 struct ScenarioRun {
   YAML::Node metrics, proxy;
@@ -129,6 +138,83 @@ TEST(FaultsInTheLoop, StandWithAYawGyroBiasStaysWithinTheStandingBounds) {
   // Measured 1.05 mrad with the merged stack (board samples at 1 kHz, noise drawn per published sample); 0.29 mrad
   // before. The bias is observable through the yaw only: the bound is about 3x the measurement.
   EXPECT_LT(m["estimator_pelvis_orientation_rms_error"].as<double>(), 0.003);
+}
+
+// The shipped controller config with delay compensation switched on or off, for the delay cases: the known
+// transport delay is the added 3 ms (mean) and the stack's own 0.5 ms, the actuation delay the shipped one.
+std::string ControllerConfigWithCompensation(bool enabled) {
+  YAML::Node cfg = YAML::LoadFile(CSB_CONTROLLER_CONFIG);
+  cfg["urdf_path"] = std::string(CSB_MODEL_DIR) + "/cassie_reduced.urdf";
+  cfg["delay_compensation"]["enabled"] = enabled;
+  cfg["delay_compensation"]["transport_delay_ms"] = 3.5;
+  const std::string path = ::testing::TempDir() + "controller_compensation_" + (enabled ? "on_" : "off_") +
+                           std::to_string(getpid()) + ".yaml";
+  std::ofstream(path) << cfg << "\n";
+  return path;
+}
+
+// The delay cases: every state message to the controller delayed by the proxy in message time (lockstep, every
+// sample answered as the robot behind the delayed link sees it), so the runs repeat whatever the machine's load.
+// The delay adds to sim_bridge's 3 ms torque delay. proxy_faults: the proxy's delay and jitter arguments.
+ScenarioRun RunDelayed(const std::string& scenario, const std::vector<std::string>& duration,
+                       const std::string& proxy_faults) {
+  std::vector<std::string> extra = duration;
+  extra.insert(extra.end(), {"--controller-config", ControllerConfigWithCompensation(CompensationUnderTest()),
+                             "--fault-proxy", proxy_faults + " --message-time-delay"});
+  return RunScenario(scenario, extra);
+}
+
+// Every sample after the first few was answered with the controller's answer to a delayed state.
+void ExpectEverySampleDelayed(const ScenarioRun& run, double seconds) {
+  const double samples = 2000 * seconds;
+  EXPECT_NEAR(run.proxy["delayed"].as<double>(), 2 * samples, 2);  // both state channels
+  EXPECT_EQ(run.proxy["lost_random"].as<int>() + run.proxy["lost_blackout"].as<int>(), 0);
+  EXPECT_GT(run.proxy["delayed_answers"].as<double>(), 0.5 * samples);
+  EXPECT_NEAR(run.proxy["delayed_answers"].as<double>() + run.proxy["held_commands"].as<double>() +
+                  run.proxy["zeroed_commands"].as<double>(),
+              samples, 2);
+}
+
+// (g) A constant 3 ms added to every state message (6 samples; with the torque delay 6.5 ms from sample to
+// torque): standing, the pelvis holds its height within 3 cm and the board stays put.
+TEST(FaultsInTheLoop, StandHoldsHeightWithA3msStateDelay) {
+  const ScenarioRun run = RunDelayed("stand", {"--duration", "10"}, "--delay-ms 3");
+  ASSERT_TRUE(run.metrics);
+  ExpectEverySampleDelayed(run, 10);
+  EXPECT_EQ(run.proxy["zeroed_commands"].as<int>(), 6);  // samples 0-5: no state has reached the controller yet
+  const YAML::Node& m = run.metrics;
+  EXPECT_FALSE(m["fell"].as<bool>());
+  EXPECT_NEAR(m["time"].as<double>(), 10.0, 0.02);
+  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.03);
+  EXPECT_LT(m["board_displacement_max"].as<double>(), 0.05);
+}
+
+// (h) 3 ms +- 1 ms: each sample's two states delayed by 2 to 4 ms drawn at random (seeded), so that states
+// overtake each other and some samples see no new one: the pelvis holds its height within 3 cm.
+TEST(FaultsInTheLoop, StandHoldsHeightWith3msDelayAnd1msJitter) {
+  const ScenarioRun run = RunDelayed("stand", {"--duration", "10"}, "--delay-ms 2 --jitter-ms 2 --seed 1");
+  ASSERT_TRUE(run.metrics);
+  ExpectEverySampleDelayed(run, 10);
+  EXPECT_GT(run.proxy["held_commands"].as<int>(), 100);  // the jitter left samples without a new state
+  const YAML::Node& m = run.metrics;
+  EXPECT_FALSE(m["fell"].as<bool>());
+  EXPECT_NEAR(m["time"].as<double>(), 10.0, 0.02);
+  EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.03);
+  EXPECT_LT(m["board_displacement_max"].as<double>(), 0.05);
+}
+
+// (i) The same delay and jitter while riding: the velocity scenario meets the bounds of
+// System.VelocityTrackingFromRest.
+TEST(FaultsInTheLoop, VelocityMeetsItsBoundsWith3msDelayAnd1msJitter) {
+  const ScenarioRun run = RunDelayed("velocity", {}, "--delay-ms 2 --jitter-ms 2 --seed 1");
+  ASSERT_TRUE(run.metrics);
+  ExpectEverySampleDelayed(run, 30);
+  const YAML::Node& m = run.metrics;
+  EXPECT_FALSE(m["fell"].as<bool>());
+  EXPECT_NEAR(m["time"].as<double>(), 30.0, 0.02);
+  EXPECT_LT(m["speed_rms_error_last_10s"].as<double>(), 0.05);
+  EXPECT_NEAR(m["mean_speed_last_10s"].as<double>(), 0.5, 0.05);
+  EXPECT_LT(m["lateral_drift_max"].as<double>(), 0.2);
 }
 
 // (d) The IMU freezes (good flag on, readings repeated) at 4 s while Cassie stands with sensor noise on: the

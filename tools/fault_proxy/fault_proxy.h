@@ -25,6 +25,7 @@
 
 #include "fault_plan.h"
 #include "imu_faults.h"
+#include "lockstep_answers.h"
 
 namespace csb::fault_proxy {
 
@@ -34,6 +35,7 @@ struct ProxyOptions {
   std::vector<std::string> faulty_channels;   // subset: loss, blackout, delay
   FaultPlan plan;
   bool hold_commands = false;                 // answer lost robot states with the held command (lockstep)
+  bool message_time_delay = false;            // delay in message time, every sample answered (lockstep)
 };
 
 struct ProxyCounters {
@@ -48,6 +50,8 @@ struct ProxyCounters {
   int64_t undecodable = 0;
   int64_t held_commands = 0;     // lost robot states answered with the controller's last command
   int64_t zeroed_commands = 0;   // ... with zero torque, 10 ms after the last real command
+  int64_t delayed_answers = 0;   // samples answered with the controller's answer to a delayed state
+  int64_t resent_samples = 0;    // robot states of a sample the simulator resent (message-time delay)
 };
 
 // The robot's answer to a missing command at message time utime, given the last real one: the same command for
@@ -66,6 +70,7 @@ class FaultProxy {
   struct Pending {
     int64_t release_us;
     int64_t order;  // arrival order: equal release times keep it
+    int64_t robot_seq;  // sample_seq of a robot state, else -1
     std::string channel;
     std::vector<uint8_t> bytes;
     bool operator>(const Pending& o) const {
@@ -73,8 +78,14 @@ class FaultProxy {
     }
   };
   void OnMessage(const lcm::ReceiveBuffer* buffer, const std::string& channel);
-  void Forward(const std::string& channel, const void* data, int size, int64_t delay_us);
-  void ReleaseDue(int64_t now_us);
+  void Forward(const std::string& channel, const void* data, int size, int64_t delay_us, int64_t utime = 0,
+               int64_t robot_seq = -1);
+  // Publishes the messages due at now (wall or message time); returns the newest robot state's sample_seq among
+  // them that is newer than every one released before, or -1.
+  int64_t ReleaseDue(int64_t now);
+  void OnMessageTimeSample();
+  int64_t SampleDelay(int64_t utime, int64_t drawn_delay_us);
+  void Answer(const motor_command_t& answer);
   bool IsFaulty(const std::string& channel) const;
   void UpdateStatus(int64_t now_us);
   void OnCommand(const lcm::ReceiveBuffer* buffer, const std::string& channel);
@@ -94,6 +105,11 @@ class FaultProxy {
   std::vector<uint8_t> encode_buffer_;
   std::priority_queue<Pending, std::vector<Pending>, std::greater<Pending>> queue_;
   int64_t arrivals_ = 0;
+  LockstepAnswers answers_;
+  int64_t max_released_robot_seq_ = -1;
+  int64_t last_sample_utime_ = -1;     // message time of the last robot state (message-time delay)
+  int64_t delay_drawn_utime_ = -1;     // the sample whose delay was drawn last, and that delay
+  int64_t delay_drawn_us_ = 0;
 };
 
 // The message time of an encoded message of the stack: its first field, utime, right after the 8-byte type

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   app.add_flag("--hold-commands", o.hold_commands,
                "answer each lost robot state with the controller's last command, zero torque 10 ms after it, as "
                "the robot does (for sim_bridge --lockstep)");
+  app.add_flag("--message-time-delay", o.message_time_delay,
+               "count --delay-ms and --jitter-ms in message time and answer every sample as the robot behind the "
+               "delayed link sees it (for sim_bridge --lockstep: repeatable whatever the machine's load)");
   app.add_option("--summary", summary, "write the counters as JSON here at exit");
   CLI11_PARSE(app, argc, argv);
   if (blackout.size() == 2) o.plan.blackout_start_s = blackout[0], o.plan.blackout_duration_s = blackout[1];

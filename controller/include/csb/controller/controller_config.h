@@ -49,6 +49,14 @@ struct SafetySettings {
   double damping_gain;            // N m s/rad, motor damping in damping mode
 };
 
+// The delay between a sample and the torque it leads to at the joints, over which the controller predicts the
+// state before it solves (StatePredictor).
+struct DelayCompensationSettings {
+  bool enabled;                   // off: the controller solves for the measured state
+  double actuation_delay_ms;      // command to torque at the joints (the drives)
+  double transport_delay_ms;      // sample to command: the measured latency of the link and the stack
+};
+
 struct QpSettings {
   int max_iterations;
 };
@@ -60,6 +68,7 @@ struct ControllerConfig {
   ContactSettings contact;
   SafetySettings safety;
   QpSettings qp;
+  DelayCompensationSettings delay_compensation;
   RideSettings ride;
   std::array<double, kNumMotors> torque_limit;  // N m, joint side, motor order (<= the drives' limits)
   std::string urdf_path;                        // reduced model; relative paths resolve against the config file

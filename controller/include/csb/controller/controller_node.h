@@ -23,6 +23,7 @@
 #include "csb/controller/ride_planner.h"
 #include "csb/controller/safety_monitor.h"
 #include "csb/controller/sample_pairing.h"
+#include "csb/controller/state_predictor.h"
 
 namespace csb::controller {
 
@@ -74,6 +75,7 @@ class ControllerNode {
   int8_t mode_;
   NodeTiming timing_;
   SamplePairing pairing_;
+  StatePredictor predictor_;  // the state carried over the delay before the solve
   int64_t last_stale_damping_us_ = -1;
   operator_command_t pending_operator_{};  // arrived before the first state
   bool have_pending_operator_ = false;

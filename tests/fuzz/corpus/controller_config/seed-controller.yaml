@@ -34,6 +34,11 @@ safety:
   max_tilt_rad: 0.6             # pelvis tilt from vertical beyond this: damping, latched
   damping_gain: 4               # N m s/rad in damping mode
 
+delay_compensation:
+  enabled: false
+  actuation_delay_ms: 3
+  transport_delay_ms: 0.5
+
 qp:
   max_iterations: 60
 
