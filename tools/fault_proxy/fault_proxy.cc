@@ -126,8 +126,14 @@ void FaultProxy::OnMessage(const lcm::ReceiveBuffer* buffer, const std::string& 
   if (options_.message_time_delay && utime <= last_sample_utime_) {
     if (channel == channel::kRobotState && lost_state_.decode(data, 0, size) == size) {
       ++counters_.resent_samples;
-      if (const std::optional<motor_command_t> answer = answers_.OnResend(lost_state_.sample_seq))
-        lcm_->publish(channel::kMotorCommand, &*answer);
+      const bool was_awaiting = answers_.awaiting();  // then the answer is the held command: counted as one
+      if (const std::optional<motor_command_t> answer = answers_.OnResend(lost_state_.sample_seq)) {
+        if (was_awaiting && !answers_.awaiting()) {
+          Answer(*answer);
+        } else {
+          lcm_->publish(channel::kMotorCommand, &*answer);  // the same answer again
+        }
+      }
     }
     return;
   }
