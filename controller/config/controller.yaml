@@ -34,7 +34,7 @@ safety:
   max_tilt_rad: 0.6             # pelvis tilt from vertical beyond this: damping, latched
   damping_gain: 4               # N m s/rad in damping mode
 
-delay_compensation:             # the state is predicted over this delay before the solve (docs/controller.md)
+delay_compensation:             # the state is predicted over this delay before the solve (docs/realtime.md)
   enabled: false
   actuation_delay_ms: 3         # command to joint torque: Cassie's drives (sim_bridge's torque_delay_steps)
   transport_delay_ms: 0.5       # sample to command: about the measured latency p50 (docs/realtime.md)
