@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -181,18 +182,28 @@ class JsonWriter {
   int depth_ = 0;
 };
 
+// Reads the fields the visitors name and refuses any other member of an object, so that a misspelt field is an
+// error naming it rather than a value silently left at zero.
 class JsonReader {
  public:
-  explicit JsonReader(const YAML::Node& root) { stack_.push_back(root); }
+  explicit JsonReader(const YAML::Node& root) {
+    stack_.push_back(root);
+    read_.emplace_back();
+  }
   void Begin(const char* name) {
     path_.push_back(name);
     stack_.push_back(Child(name));
+    read_.emplace_back();
     if (!stack_.back().IsMap()) Fail("is not an object");
   }
   void End() {
+    RefuseUnread();
     stack_.pop_back();
+    read_.pop_back();
     path_.pop_back();
   }
+  // The top level, once every field was read.
+  void Finish() { RefuseUnread(); }
   template <class T>
   void Field(const char* name, T& value) {
     path_.push_back(name);
@@ -211,7 +222,17 @@ class JsonReader {
   YAML::Node Child(const char* name) {
     const YAML::Node node = stack_.back()[name];
     if (!node) Fail("is missing");
+    read_.back().insert(name);
     return node;
+  }
+  void RefuseUnread() {
+    for (const auto& member : stack_.back()) {
+      const std::string key = member.first.as<std::string>();
+      if (read_.back().count(key) == 0) {
+        path_.push_back(key);
+        Fail("is not a field of the format");
+      }
+    }
   }
   [[noreturn]] void Fail(const std::string& what) {
     std::string path;
@@ -238,6 +259,7 @@ class JsonReader {
   }
 
   std::vector<YAML::Node> stack_;
+  std::vector<std::set<std::string>> read_;  // the members read so far, one set per open object
   std::vector<std::string> path_;
 };
 
@@ -288,6 +310,7 @@ bool JsonToDatagram(const std::string& json, std::vector<uint8_t>* datagram, std
     } else {
       throw std::runtime_error("neither 'cassie_out' nor 'cassie_user_in' is present");
     }
+    reader.Finish();
     (*datagram)[0] = header[0];
     (*datagram)[1] = header[1];
     return true;

@@ -79,5 +79,33 @@ TEST(PacketJson, MissingOrOutOfRangeFieldsAreNamed) {
   EXPECT_FALSE(JsonToDatagram("[1, 2]", &back, &error));
 }
 
+TEST(PacketJson, FieldsTheFormatDoesNotHaveAreRefusedByName) {
+  const std::vector<uint8_t> d = StateDatagram();
+  std::string json, error;
+  ASSERT_TRUE(DatagramToJson(d.data(), d.size(), &json, &error));
+  std::vector<uint8_t> back;
+  // A misspelt field beside the right one: the right one alone would encode, the extra one must not pass unseen.
+  std::string beside = json;
+  beside.insert(beside.find("\"vpe_status\""), "\"vpe_stutus\": 3, ");
+  EXPECT_FALSE(JsonToDatagram(beside, &back, &error));
+  EXPECT_NE(error.find("field 'cassie_out.vector_nav.vpe_stutus' is not a field of the format"), std::string::npos)
+      << error;
+  // An extra member at the top level and in a drive.
+  std::string top = json;
+  top.insert(top.find("\"header\""), "\"comment\": \"bench capture\", ");
+  EXPECT_FALSE(JsonToDatagram(top, &back, &error));
+  EXPECT_NE(error.find("field 'comment'"), std::string::npos) << error;
+  std::string drive = json;
+  drive.insert(drive.find("\"gear_ratio\""), "\"current\": 1.5, ");
+  EXPECT_FALSE(JsonToDatagram(drive, &back, &error));
+  EXPECT_NE(error.find("field 'cassie_out.left_leg.hip_roll_drive.current'"), std::string::npos) << error;
+  // Both payloads in one document: one of them is not read, and is named.
+  std::string both = json;
+  both.insert(both.find("\"header\""), "\"cassie_user_in\": {}, ");
+  EXPECT_FALSE(JsonToDatagram(both, &back, &error));
+  EXPECT_NE(error.find("cassie_user_in"), std::string::npos) << error;
+  EXPECT_TRUE(JsonToDatagram(json, &back, &error)) << "the unaltered document still encodes: " << error;
+}
+
 }  // namespace
 }  // namespace csb::hw_bridge

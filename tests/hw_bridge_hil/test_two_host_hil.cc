@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,7 +35,7 @@ namespace {
 
 constexpr char kLcmUrl[] = "udpm://239.255.76.67:7667?ttl=0";
 constexpr double kBalanceSeconds = 20.0;
-constexpr double kDampingMarginNm = 1.0;      // |tau| <= gain * |speed| + this counts as damping
+constexpr double kDampingMarginNm = 1.0;      // tau within this of -gain * speed (a recent speed): damping
 constexpr int kDampingSpeedWindowRows = 12;   // speeds of the last 6 ms: the torque was computed from one of them
 constexpr double kStanceTorqueNm = 10.0;      // some motor above this just before the kill: it was standing
 
@@ -89,11 +90,24 @@ class TraceAnalysis {
 
   // Every motor's torque (of the given columns) explained by damping of its recent speed.
   bool DampingLike(size_t i, const std::array<int, kNumMotors>& torque) const {
+    return DampingExplains(i, [&](int m) { return Value(i, torque[m]); });
+  }
+
+  // Whether torque_of(m) is -d w for one of the motor's speeds w of the last 6 ms (the supervisor damped one of
+  // them; the trace has the true speeds, it the measured ones), within the margin: bounded on both sides, so that
+  // zero torque on a moving joint, or a push the wrong way, is not damping.
+  template <typename TorqueOf>
+  bool DampingExplains(size_t i, TorqueOf torque_of) const {
     const size_t first = i >= kDampingSpeedWindowRows ? i - kDampingSpeedWindowRows : 0;
     for (int m = 0; m < kNumMotors; ++m) {
-      double speed = 0;
-      for (size_t k = first; k <= i; ++k) speed = std::max(speed, std::fabs(Value(k, c_.velocity[m])));
-      if (std::fabs(Value(i, torque[m])) > damping_[m] * speed + kDampingMarginNm) return false;
+      double low = std::numeric_limits<double>::infinity(), high = -low;
+      for (size_t k = first; k <= i; ++k) {
+        const double damping_torque = -damping_[m] * Value(k, c_.velocity[m]);
+        low = std::min(low, damping_torque);
+        high = std::max(high, damping_torque);
+      }
+      const double tau = torque_of(m);
+      if (tau < low - kDampingMarginNm || tau > high + kDampingMarginNm) return false;
     }
     return true;
   }
@@ -273,6 +287,10 @@ TEST_F(TwoHostHil, StandsOnTheBoardThenDampsWhenTheControllerDies) {
                                                       [&](size_t i) { return trace.DampingLike(i, c.input); });
   const int64_t applied_damping_us = trace.SettledSince(controller_kill_us, bridge_kill_us,
                                                         [&](size_t i) { return trace.DampingLike(i, c.applied); });
+  // The same rule on zero torque (a bridge that cut the drives instead of damping them): on this run's speeds it
+  // must not pass, or the check above could not tell damping from nothing.
+  const int64_t zero_as_damping_us = trace.SettledSince(
+      controller_kill_us, bridge_kill_us, [&](size_t i) { return trace.DampingExplains(i, [](int) { return 0.0; }); });
   // hw_bridge killed: the robot's own 10 ms input timeout must zero the drives.
   int64_t robot_timeout_us = -1;
   for (const YAML::Node& t : summary["input_transitions"]) {
@@ -294,10 +312,11 @@ TEST_F(TwoHostHil, StandsOnTheBoardThenDampsWhenTheControllerDies) {
               (controller_kill_us - release_us) * 1e-6, z0, height_error, board_drift, robot_timeouts, not_commanded,
               stance_torque);
   std::printf("HIL controller SIGKILL -> robot input damping %.2f ms, applied torque damping %.2f ms "
-              "(hw_bridge entered_command_timeout %lld)\n",
+              "(hw_bridge entered_command_timeout %lld); zero torque would pass as damping from %.2f ms\n",
               input_damping_us < 0 ? -1.0 : (input_damping_us - controller_kill_us) * 1e-3,
               applied_damping_us < 0 ? -1.0 : (applied_damping_us - controller_kill_us) * 1e-3,
-              static_cast<long long>(bridge_timeouts));
+              static_cast<long long>(bridge_timeouts),
+              zero_as_damping_us < 0 ? -1.0 : (zero_as_damping_us - controller_kill_us) * 1e-3);
   std::printf("HIL hw_bridge SIGKILL -> robot input timeout %.2f ms, applied torque zero %.2f ms\n",
               robot_timeout_us < 0 ? -1.0 : (robot_timeout_us - bridge_kill_us) * 1e-3,
               applied_zero_us < 0 ? -1.0 : (applied_zero_us - bridge_kill_us) * 1e-3);
@@ -324,6 +343,8 @@ TEST_F(TwoHostHil, StandsOnTheBoardThenDampsWhenTheControllerDies) {
   EXPECT_GT(stance_torque, kStanceTorqueNm) << "not standing on its motors before the kill: nothing to measure";
   ASSERT_GE(applied_damping_us, 0) << "torques never settled in damping after the controller died";
   EXPECT_LE(applied_damping_us - controller_kill_us, 15000);
+  EXPECT_TRUE(zero_as_damping_us < 0 || zero_as_damping_us - controller_kill_us > 15000)
+      << "zero torque passes the damping rule on this run: the rule does not tell damping from nothing";
   EXPECT_GE(bridge_timeouts, 1);
   ASSERT_GE(robot_timeout_us, 0) << "the robot never timed out after hw_bridge died";
   EXPECT_NEAR((robot_timeout_us - bridge_kill_us) * 1e-3, 10.5, 1.5);  // 10 ms after the last packet, +1 cycle

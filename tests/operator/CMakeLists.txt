@@ -28,3 +28,24 @@ gtest_discover_tests(test_teleop_tmux TEST_PREFIX "operator." DISCOVERY_TIMEOUT 
 add_executable(test_launch_plan test_launch_plan.cc)
 target_link_libraries(test_launch_plan PRIVATE csb_launch_lib GTest::gtest_main)
 gtest_discover_tests(test_launch_plan TEST_PREFIX "operator." DISCOVERY_TIMEOUT 30)
+
+# The first ride, end to end: tools/launch sim, the teleop in tmux, Ctrl-C. About 30 s of wall time at the 2 kHz
+# wall clock, under SCHED_FIFO where allowed (as the stack runs on the robot's computer), alone.
+if(TARGET sim_bridge AND TARGET controller AND TARGET estimator)
+  add_executable(test_launch_sim_ride test_launch_sim_ride.cc)
+  target_link_libraries(test_launch_sim_ride PRIVATE csb_process csb_common csb_lcmtypes lcm::lcm GTest::gtest_main
+                        Threads::Threads)
+  target_compile_definitions(test_launch_sim_ride PRIVATE TELEOP_BINARY="$<TARGET_FILE:teleop>"
+                             LAUNCH_SCRIPT="${PROJECT_SOURCE_DIR}/tools/launch" CSB_BUILD_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(test_launch_sim_ride teleop csb_launch)
+  add_test(NAME operator.LaunchSimRide.TeleopKeysRideTheBoardThenCtrlCStopsTheStackInReverseOrderFromDamping
+           COMMAND ${CSB_NETNS} ${PROJECT_SOURCE_DIR}/tests/run_realtime.sh $<TARGET_FILE:test_launch_sim_ride>)
+  set_tests_properties(operator.LaunchSimRide.TeleopKeysRideTheBoardThenCtrlCStopsTheStackInReverseOrderFromDamping
+                       PROPERTIES TIMEOUT 150 RUN_SERIAL TRUE LABELS wallclock SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endif()
+
+# cmake --install into build/test-install: every binary and config of the user PC, and the installed launcher
+# resolving all of them inside the prefix.
+add_test(NAME operator.InstallHasTheUserPcsFilesAndTheInstalledLaunchUsesThem
+         COMMAND ${CSB_NETNS} ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(operator.InstallHasTheUserPcsFilesAndTheInstalledLaunchUsesThem PROPERTIES TIMEOUT 60)

@@ -47,7 +47,8 @@ TEST(LaunchPlan, TheRobotSetupStartsFromTheBridgeToTheOperatorWithItsConfigs) {
   ASSERT_TRUE(plan) << error;
   EXPECT_EQ(Names(*plan), (std::vector<std::string>{"lcm_logger", "hw_bridge", "estimator", "controller", "operator"}));
   EXPECT_FALSE((*plan)[0].heartbeat);
-  EXPECT_TRUE(Has((*plan)[0], {"/r/run.lcmlog"}));
+  // Debian's lcm-logger refuses its short -l; the URL goes in the long form.
+  EXPECT_TRUE(Has((*plan)[0], {"--lcm-url=udpm://239.255.76.67:7667?ttl=0", "/r/run.lcmlog"}));
   EXPECT_TRUE(Has((*plan)[1], {"--can-interface", "can0"}));
   EXPECT_TRUE(Has((*plan)[1], {"--config", "/c/hw_bridge.yaml"}));
   EXPECT_TRUE(Has((*plan)[3], {"--mode", "damping"})) << "on the robot the controller waits for the switch";
@@ -63,9 +64,13 @@ TEST(LaunchPlan, TheSimSetupRunsInRealTimeAndStands) {
   std::string error;
   const auto plan = MakePlan(o, FakeLayout(), &error);
   ASSERT_TRUE(plan) << error;
-  EXPECT_EQ(Names(*plan), (std::vector<std::string>{"lcm_logger", "sim_bridge", "estimator", "controller"}));
-  EXPECT_TRUE(Has((*plan)[1], {"--realtime", "--scene", "/m/scene_flat.xml"}));
-  EXPECT_TRUE(Has((*plan)[3], {"--mode", "stand"}));
+  // The simulated robot falls from its first step on: whatever answers it is up before it.
+  EXPECT_EQ(Names(*plan), (std::vector<std::string>{"lcm_logger", "estimator", "controller", "sim_bridge"}));
+  EXPECT_TRUE(Has((*plan)[3], {"--realtime", "--scene", "/m/scene_flat.xml"}));
+  EXPECT_FALSE(Has((*plan)[3], {"--viewer"}));
+  EXPECT_TRUE(Has((*plan)[2], {"--mode", "stand"}));
+  o.viewer = true;
+  EXPECT_TRUE(Has((*MakePlan(o, FakeLayout(), &error))[3], {"--viewer"}));
   o.setup = "moon";
   EXPECT_FALSE(MakePlan(o, FakeLayout(), &error));
   EXPECT_NE(error.find("unknown setup 'moon'"), std::string::npos);

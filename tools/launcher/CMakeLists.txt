@@ -13,14 +13,36 @@ target_compile_definitions(csb_launch PRIVATE
   CSB_LAUNCH_OPERATOR="$<TARGET_FILE:operator>")
 add_dependencies(csb_launch sim_bridge hw_bridge estimator controller operator)
 
-install(TARGETS csb_launch operator teleop hw_bridge cassie_packet estimator RUNTIME DESTINATION bin)
+# The robot's user PC: every process of both setups, the tools that drive and inspect them, their configs, the
+# models and lcm-spy with the stack's Java types. <prefix>/bin/csb_launch finds them beside itself.
+install(TARGETS csb_launch sim_bridge hw_bridge estimator controller operator teleop cassie_packet
+        RUNTIME DESTINATION bin)
+if(TARGET mission)
+  install(TARGETS mission RUNTIME DESTINATION bin)
+endif()
+# The controller's config names its URDF relative to itself (../../models from controller/config/ in the source
+# tree); installed, every config sits in share/cassie_snakeboard/config beside models/.
+set(csb_controller_yaml ${PROJECT_SOURCE_DIR}/controller/config/controller.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${csb_controller_yaml})
+file(READ ${csb_controller_yaml} csb_source_yaml)
+string(REPLACE "urdf_path: ../../models/" "urdf_path: ../models/" csb_installed_yaml "${csb_source_yaml}")
+if(csb_installed_yaml STREQUAL csb_source_yaml)
+  message(FATAL_ERROR "controller.yaml's urdf_path is not ../../models/...: the installed config would not find it")
+endif()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/controller.yaml.new "${csb_installed_yaml}")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/controller.yaml.new ${CMAKE_CURRENT_BINARY_DIR}/installed/controller.yaml
+               COPYONLY)
 install(FILES
   ${PROJECT_SOURCE_DIR}/hw_bridge/config/hw_bridge.yaml
   ${PROJECT_SOURCE_DIR}/hw_bridge/config/user_pc.nft
   ${PROJECT_SOURCE_DIR}/estimator/config/estimator.yaml
-  ${PROJECT_SOURCE_DIR}/controller/config/controller.yaml
+  ${CMAKE_CURRENT_BINARY_DIR}/installed/controller.yaml
   ${PROJECT_SOURCE_DIR}/tools/operator/config/operator.yaml
   ${PROJECT_SOURCE_DIR}/sim_bridge/config/sim_bridge.yaml
   DESTINATION share/cassie_snakeboard/config)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION share/cassie_snakeboard/models)
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/lcm-spy DESTINATION share/cassie_snakeboard/tools)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/lcm-spy ${PROJECT_SOURCE_DIR}/tools/launch
+        DESTINATION share/cassie_snakeboard/tools)
+if(CSB_LCM_JAR)
+  install(FILES ${CSB_LCM_JAR} DESTINATION share/cassie_snakeboard/lcmtypes)
+endif()

@@ -6,12 +6,21 @@ namespace csb::launch {
 
 std::optional<std::vector<ProcessSpec>> MakePlan(const LaunchOptions& o, const Layout& l, std::string* error) {
   std::vector<ProcessSpec> plan;
-  plan.push_back({"lcm_logger", {l.lcm_logger, "-l", o.lcm_url, "-f", o.run_dir + "/run.lcmlog"}, false});
+  // Debian's lcm-logger (1.3) takes the URL only in its long form: its short -l is not in its option string.
+  plan.push_back({"lcm_logger", {l.lcm_logger, "--lcm-url=" + o.lcm_url, o.run_dir + "/run.lcmlog"}, false});
+  const ProcessSpec estimator = {
+      "estimator", {l.estimator, "--config", l.estimator_config, "--urdf", l.urdf, "--lcm-url", o.lcm_url}};
   if (o.setup == "sim") {
+    // The simulated robot starts falling at its first step: the estimator and the controller (standing) are up
+    // and heard first, so that its first sample is answered, as the robot's gantry gives them time on the robot.
+    plan.push_back(estimator);
+    plan.push_back({"controller",
+                    {l.controller, "--config", l.controller_config, "--mode", "stand", "--lcm-url", o.lcm_url}});
     const std::string scene = o.scene.empty() ? l.model_dir + "/scene_flat.xml" : o.scene;
-    plan.push_back({"sim_bridge",
-                    {l.sim_bridge, "--realtime", "--scene", scene, "--config", l.sim_config, "--duration",
-                     std::to_string(o.sim_duration_s), "--lcm-url", o.lcm_url}});
+    std::vector<std::string> sim = {l.sim_bridge, "--realtime", "--scene", scene, "--config", l.sim_config,
+                                    "--duration", std::to_string(o.sim_duration_s), "--lcm-url", o.lcm_url};
+    if (o.viewer) sim.push_back("--viewer");
+    plan.push_back({"sim_bridge", sim});
   } else if (o.setup == "robot") {
     std::vector<std::string> bridge = {l.hw_bridge, "--robot-address", o.robot_address, "--local-address",
                                        o.local_address, "--config", l.hw_bridge_config, "--lcm-url", o.lcm_url};
@@ -21,17 +30,15 @@ std::optional<std::vector<ProcessSpec>> MakePlan(const LaunchOptions& o, const L
       bridge.insert(bridge.end(), {"--can-interface", o.can_interface});
     }
     plan.push_back({"hw_bridge", bridge});
+    plan.push_back(estimator);
+    // On the robot the controller waits in damping for the operator's switch.
+    plan.push_back({"controller",
+                    {l.controller, "--config", l.controller_config, "--mode", "damping", "--lcm-url", o.lcm_url}});
+    plan.push_back({"operator", {l.operator_radio, "--config", l.operator_config, "--lcm-url", o.lcm_url}});
   } else {
     *error = "unknown setup '" + o.setup + "': robot or sim";
     return std::nullopt;
   }
-  plan.push_back({"estimator", {l.estimator, "--config", l.estimator_config, "--urdf", l.urdf, "--lcm-url", o.lcm_url}});
-  // In simulation the robot stands at once; on the robot it waits in damping for the operator's switch.
-  plan.push_back({"controller",
-                  {l.controller, "--config", l.controller_config, "--mode", o.setup == "sim" ? "stand" : "damping",
-                   "--lcm-url", o.lcm_url}});
-  if (o.setup == "robot")
-    plan.push_back({"operator", {l.operator_radio, "--config", l.operator_config, "--lcm-url", o.lcm_url}});
   return plan;
 }
 

@@ -31,6 +31,7 @@ struct LaunchOptions {
   bool no_board = false;
   std::string robot_address = "10.10.10.3", local_address = "10.10.10.100";
   std::string scene;                           // sim: "" for the flat scene
+  bool viewer = false;                         // sim: sim_bridge --viewer (MuJoCo's window on $DISPLAY)
   double sim_duration_s = 3600;
 };
 

@@ -90,13 +90,24 @@ int main(int argc, char** argv) {
   app.add_option("--robot-address", o.robot_address, "robot: Cassie's target PC")->capture_default_str();
   app.add_option("--local-address", o.local_address, "robot: this PC's address on the robot's network")
       ->capture_default_str();
-  app.add_option("--scene", o.scene, "sim: MJCF scene (default the flat scene)");
+  bool print_plan = false;
+  app.add_flag("--print-plan", print_plan, "print the processes it would start, in order, and exit");
+  auto* scene = app.add_option("--scene", o.scene, "sim: MJCF scene (default the flat scene)");
+  auto* viewer = app.add_flag("--viewer", o.viewer, "sim: show the simulation live in MuJoCo's window (needs a display)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    return 2;
+  }
+  if (o.setup == "robot" && (scene->count() > 0 || viewer->count() > 0)) {
+    std::fprintf(stderr, "launch: --scene and --viewer are for the sim setup\n");
+    return 2;
+  }
+  if (o.setup == "sim" && (can->count() > 0 || o.no_board)) {
+    std::fprintf(stderr, "launch: --can-interface and --no-board are for the robot setup\n");
     return 2;
   }
   if (o.run_dir.empty()) o.run_dir = DefaultRunDir(o.setup);
@@ -107,11 +118,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "launch: %s\n", error.c_str());
     return 2;
   }
+  if (print_plan) {
+    for (const csb::launch::ProcessSpec& p : *plan) {
+      std::string line = p.name + ":";
+      for (const std::string& arg : p.argv) line += " " + arg;
+      std::printf("%s\n", line.c_str());
+    }
+  }
   const std::string missing = csb::launch::MissingFiles(*plan, layout);
   if (!missing.empty()) {
     std::fprintf(stderr, "launch: missing files (build the project, or cmake --install):\n%s", missing.c_str());
     return 2;
   }
+  if (print_plan) return 0;
   if (std::system(("mkdir -p '" + o.run_dir + "'").c_str()) != 0) {
     std::fprintf(stderr, "launch: cannot create %s\n", o.run_dir.c_str());
     return 2;
