@@ -33,7 +33,7 @@ if(TARGET robot_emulator AND TARGET hw_bridge AND TARGET estimator AND TARGET co
            COMMAND test_two_host_hil --gtest_filter=TwoHostHil.StandsOnTheBoardThenDampsWhenTheControllerDies)
   set_tests_properties(hw_bridge_hil.TwoHostHil.StandsOnTheBoardThenDampsWhenTheControllerDies PROPERTIES
                        TIMEOUT 180 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" RUN_SERIAL TRUE LABELS wallclock)
-  # About 40 s of wall time: start-up, 30 s of riding, 3 s of standing after the radio's switch.
+  # About 46 s of wall time: start-up, 30 s of riding, 9 s of standing (braked to rest) after the radio's switch.
   set(csb_ride_test TwoHostHil.RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTheRadioSwitch)
   add_test(NAME hw_bridge_hil.${csb_ride_test} COMMAND test_two_host_hil --gtest_filter=${csb_ride_test})
   set_tests_properties(hw_bridge_hil.${csb_ride_test} PROPERTIES

@@ -364,7 +364,10 @@ TEST_F(TwoHostHil, StandsOnTheBoardThenDampsWhenTheControllerDies) {
 }
 
 // The SIL velocity test's bounds (tests/system/test_scenarios.cc, VelocityTrackingFromRest) and its radio.
-constexpr double kRideSeconds = 30.0, kStandAfterRideSeconds = 3.0;
+// After the switch to stand the board, rolling at 0.5 m/s, is braked to rest first (controller.yaml's
+// stand_brake_speed rule); the SIL stop from 0.5 m/s is at rest (< 0.05 m/s) 6.0 s after the command (docs/controller.md).
+constexpr double kRideSeconds = 30.0, kStandAfterRideSeconds = 9.0;
+constexpr double kRestSpeed = 0.05, kRestWithinSeconds = 8.0;
 constexpr double kRideSpeed = 0.5;
 // Knob at -0.25: 0.2 + 0.375 * (1.0 - 0.2) = 0.5 m/s speed limit (tools/operator/config/operator.yaml), full stick.
 constexpr char kRideRadio[] = "0:6=1,0=1,4=-0.25";
@@ -406,6 +409,9 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   ASSERT_TRUE(before_release) << "no STATUS_operator\n" << Logs();
   EXPECT_EQ(before_release->detail, "radio: stand") << "on the gantry the mode switch is at stand";
   emulator.Signal(SIGUSR2);  // lowered from the gantry: the radio's schedule starts, the switch goes to ride
+  const int64_t rate_from_us = MonotonicMicros();
+  const int64_t outputs_from = bridge_status.Counter("robot_outputs");
+  const int64_t sends_from = bridge_status.Counter("command_sends") + bridge_status.Counter("period_sends");
   ASSERT_TRUE(SleepWhileAlive(kRideSeconds * 0.5, all)) << "a process exited while riding\n" << Logs();
   const auto riding = operator_status.Latest();
   ASSERT_TRUE(riding);
@@ -419,6 +425,10 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   const int64_t bridge_received = bridge_status.Counter("seq_received");
   const int64_t bridge_lost = bridge_status.Counter("seq_lost");
   const int64_t robot_outputs = bridge_status.Counter("robot_outputs");
+  const double rate_s = (MonotonicMicros() - rate_from_us) * 1e-6;
+  const double states_per_s = (robot_outputs - outputs_from) / rate_s;
+  const double sends_per_s =
+      (bridge_status.Counter("command_sends") + bridge_status.Counter("period_sends") - sends_from) / rate_s;
   emulator.Signal(SIGTERM);
   ASSERT_EQ(emulator.Wait(20), 0) << Logs();
   for (process::ChildProcess* p : {&radio, &controller, &estimator, &bridge}) p->Signal(SIGTERM);
@@ -463,15 +473,30 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   }
   ASSERT_GT(n_last10, 100u) << "the last 10 s of the ride are missing from the trace";
   const double mean_speed = speed_sum / n_last10, rms_error = std::sqrt(speed_sq / n_last10);
+  // At rest after the switch: from the first 100 ms window below kRestSpeed after which every window stays below.
+  double rest_after_s = -1;
+  const size_t window = 200;  // trace rows per 100 ms
+  for (size_t i = trace.RowAt(stand_us) + window; i < trace.size() && trace.Time(i) < end_us; i += window) {
+    const double speed = std::hypot(trace.Value(i, c.board_x) - trace.Value(i - window, c.board_x),
+                                    trace.Value(i, c.board_y) - trace.Value(i - window, c.board_y)) /
+                         std::max((trace.Time(i) - trace.Time(i - window)) * 1e-6, 1e-6);
+    if (speed >= kRestSpeed) {
+      rest_after_s = -1;
+    } else if (rest_after_s < 0) {
+      rest_after_s = (trace.Time(i) - stand_us) * 1e-6;
+    }
+  }
   const double end_speed = std::hypot(
       trace.Value(trace.RowAt(end_us), c.board_x) - trace.Value(trace.RowAt(end_us - 10000), c.board_x),
       trace.Value(trace.RowAt(end_us), c.board_y) - trace.Value(trace.RowAt(end_us - 10000), c.board_y)) / 0.01;
   std::printf("HIL ride: mean speed last 10 s %.4f m/s, RMS error %.4f m/s, lateral drift %.4f m, fell %s, "
-              "board speed %.3f m/s %.0f s after the switch to stand, robot timeouts %zu, late cycles %s "
-              "(max %s us)\n",
+              "board speed %.3f m/s %.0f s after the switch to stand, at rest (< %.2f m/s) %.1f s after it, "
+              "robot timeouts %zu, late cycles %s (max %s us)\n",
               mean_speed, rms_error, lateral_drift, fall_time_s < 0 ? "no" : std::to_string(fall_time_s).c_str(),
-              end_speed, kStandAfterRideSeconds, robot_timeouts, summary["late_cycles"].as<std::string>().c_str(),
-              summary["max_late_us"].as<std::string>().c_str());
+              end_speed, kStandAfterRideSeconds, kRestSpeed, rest_after_s, robot_timeouts,
+              summary["late_cycles"].as<std::string>().c_str(), summary["max_late_us"].as<std::string>().c_str());
+  std::printf("HIL ride: over %.1f s of riding hw_bridge took %.0f state packets/s from the robot and sent %.0f "
+              "command datagrams/s\n", rate_s, states_per_s, sends_per_s);
   std::printf("HIL ride: hw_bridge answer latency p50 %lld p99 %lld max %lld us, late commands %lld of %lld "
               "samples, header received %lld lost %lld; robot cycles with a command %s of %s\n",
               static_cast<long long>(answer_p50), static_cast<long long>(answer_p99),
@@ -484,6 +509,12 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   EXPECT_NEAR(mean_speed, kRideSpeed, 0.05);
   EXPECT_LT(rms_error, 0.05);
   EXPECT_LT(lateral_drift, 0.2);
+  EXPECT_GE(rest_after_s, 0) << "the board was not braked to rest after the switch to stand (" << end_speed
+                             << " m/s at the end)";
+  EXPECT_LE(rest_after_s, kRestWithinSeconds);
+  // The robot's 2 kHz stream both ways: a state every 0.5 ms whether or not a command came, one datagram per state.
+  EXPECT_NEAR(states_per_s, 2000, 100);
+  EXPECT_NEAR(sends_per_s, 2000, 100);
   ASSERT_TRUE(standing);
   EXPECT_EQ(standing->detail, "radio: stand") << "the switch to stand reached the operator";
   EXPECT_LE(robot_timeouts, 2u) << "the robot's own input timeout fired while the stack was up";
