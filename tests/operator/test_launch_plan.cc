@@ -70,7 +70,11 @@ TEST(LaunchPlan, TheSimSetupRunsInRealTimeAndStands) {
   EXPECT_FALSE(Has((*plan)[3], {"--viewer"}));
   EXPECT_TRUE(Has((*plan)[2], {"--mode", "stand"}));
   o.viewer = true;
-  EXPECT_TRUE(Has((*MakePlan(o, FakeLayout(), &error))[3], {"--viewer"}));
+  o.lockstep = true;
+  const auto lockstep = MakePlan(o, FakeLayout(), &error);
+  EXPECT_TRUE(Has((*lockstep)[3], {"--viewer"}));
+  EXPECT_TRUE(Has((*lockstep)[3], {"--lockstep"}));
+  EXPECT_FALSE(Has((*lockstep)[3], {"--realtime"}));
   o.setup = "moon";
   EXPECT_FALSE(MakePlan(o, FakeLayout(), &error));
   EXPECT_NE(error.find("unknown setup 'moon'"), std::string::npos);

@@ -17,7 +17,10 @@ std::optional<std::vector<ProcessSpec>> MakePlan(const LaunchOptions& o, const L
     plan.push_back({"controller",
                     {l.controller, "--config", l.controller_config, "--mode", "stand", "--lcm-url", o.lcm_url}});
     const std::string scene = o.scene.empty() ? l.model_dir + "/scene_flat.xml" : o.scene;
-    std::vector<std::string> sim = {l.sim_bridge, "--realtime", "--scene", scene, "--config", l.sim_config,
+    // Lockstep: slower than real time where the machine cannot keep 2 kHz (software OpenGL for the viewer, a loaded
+    // machine), but no command is ever late, so the robot does not fall for the machine's sake.
+    std::vector<std::string> sim = {l.sim_bridge, o.lockstep ? "--lockstep" : "--realtime", "--scene", scene,
+                                    "--config", l.sim_config,
                                     "--duration", std::to_string(o.sim_duration_s), "--lcm-url", o.lcm_url};
     if (o.viewer) sim.push_back("--viewer");
     plan.push_back({"sim_bridge", sim});

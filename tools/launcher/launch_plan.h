@@ -32,6 +32,7 @@ struct LaunchOptions {
   std::string robot_address = "10.10.10.3", local_address = "10.10.10.100";
   std::string scene;                           // sim: "" for the flat scene
   bool viewer = false;                         // sim: sim_bridge --viewer (MuJoCo's window on $DISPLAY)
+  bool lockstep = false;                       // sim: one step per controller command instead of the wall clock
   double sim_duration_s = 3600;
 };
 

@@ -94,6 +94,9 @@ int main(int argc, char** argv) {
   app.add_flag("--print-plan", print_plan, "print the processes it would start, in order, and exit");
   auto* scene = app.add_option("--scene", o.scene, "sim: MJCF scene (default the flat scene)");
   auto* viewer = app.add_flag("--viewer", o.viewer, "sim: show the simulation live in MuJoCo's window (needs a display)");
+  auto* lockstep = app.add_flag("--lockstep", o.lockstep,
+                                "sim: one step per controller command instead of the 2 kHz wall clock (slower than "
+                                "real time where the machine cannot keep up, but never a late command)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -102,8 +105,8 @@ int main(int argc, char** argv) {
     app.exit(e);
     return 2;
   }
-  if (o.setup == "robot" && (scene->count() > 0 || viewer->count() > 0)) {
-    std::fprintf(stderr, "launch: --scene and --viewer are for the sim setup\n");
+  if (o.setup == "robot" && (scene->count() > 0 || viewer->count() > 0 || lockstep->count() > 0)) {
+    std::fprintf(stderr, "launch: --scene, --viewer and --lockstep are for the sim setup\n");
     return 2;
   }
   if (o.setup == "sim" && (can->count() > 0 || o.no_board)) {
