@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,7 +35,7 @@ namespace {
 
 constexpr char kLcmUrl[] = "udpm://239.255.76.67:7667?ttl=0";
 constexpr double kBalanceSeconds = 20.0;
-constexpr double kDampingMarginNm = 1.0;      // |tau| <= gain * |speed| + this counts as damping
+constexpr double kDampingMarginNm = 1.0;      // tau within this of -gain * speed (a recent speed): damping
 constexpr int kDampingSpeedWindowRows = 12;   // speeds of the last 6 ms: the torque was computed from one of them
 constexpr double kStanceTorqueNm = 10.0;      // some motor above this just before the kill: it was standing
 
@@ -89,11 +90,24 @@ class TraceAnalysis {
 
   // Every motor's torque (of the given columns) explained by damping of its recent speed.
   bool DampingLike(size_t i, const std::array<int, kNumMotors>& torque) const {
+    return DampingExplains(i, [&](int m) { return Value(i, torque[m]); });
+  }
+
+  // Whether torque_of(m) is -d w for one of the motor's speeds w of the last 6 ms (the supervisor damped one of
+  // them; the trace has the true speeds, it the measured ones), within the margin: bounded on both sides, so that
+  // zero torque on a moving joint, or a push the wrong way, is not damping.
+  template <typename TorqueOf>
+  bool DampingExplains(size_t i, TorqueOf torque_of) const {
     const size_t first = i >= kDampingSpeedWindowRows ? i - kDampingSpeedWindowRows : 0;
     for (int m = 0; m < kNumMotors; ++m) {
-      double speed = 0;
-      for (size_t k = first; k <= i; ++k) speed = std::max(speed, std::fabs(Value(k, c_.velocity[m])));
-      if (std::fabs(Value(i, torque[m])) > damping_[m] * speed + kDampingMarginNm) return false;
+      double low = std::numeric_limits<double>::infinity(), high = -low;
+      for (size_t k = first; k <= i; ++k) {
+        const double damping_torque = -damping_[m] * Value(k, c_.velocity[m]);
+        low = std::min(low, damping_torque);
+        high = std::max(high, damping_torque);
+      }
+      const double tau = torque_of(m);
+      if (tau < low - kDampingMarginNm || tau > high + kDampingMarginNm) return false;
     }
     return true;
   }
@@ -273,6 +287,10 @@ TEST_F(TwoHostHil, StandsOnTheBoardThenDampsWhenTheControllerDies) {
                                                       [&](size_t i) { return trace.DampingLike(i, c.input); });
   const int64_t applied_damping_us = trace.SettledSince(controller_kill_us, bridge_kill_us,
                                                         [&](size_t i) { return trace.DampingLike(i, c.applied); });
+  // The same rule on zero torque (a bridge that cut the drives instead of damping them): on this run's speeds it
+  // must not pass, or the check above could not tell damping from nothing.
+  const int64_t zero_as_damping_us = trace.SettledSince(
+      controller_kill_us, bridge_kill_us, [&](size_t i) { return trace.DampingExplains(i, [](int) { return 0.0; }); });
   // hw_bridge killed: the robot's own 10 ms input timeout must zero the drives.
   int64_t robot_timeout_us = -1;
   for (const YAML::Node& t : summary["input_transitions"]) {
@@ -294,10 +312,11 @@ TEST_F(TwoHostHil, StandsOnTheBoardThenDampsWhenTheControllerDies) {
               (controller_kill_us - release_us) * 1e-6, z0, height_error, board_drift, robot_timeouts, not_commanded,
               stance_torque);
   std::printf("HIL controller SIGKILL -> robot input damping %.2f ms, applied torque damping %.2f ms "
-              "(hw_bridge entered_command_timeout %lld)\n",
+              "(hw_bridge entered_command_timeout %lld); zero torque would pass as damping from %.2f ms\n",
               input_damping_us < 0 ? -1.0 : (input_damping_us - controller_kill_us) * 1e-3,
               applied_damping_us < 0 ? -1.0 : (applied_damping_us - controller_kill_us) * 1e-3,
-              static_cast<long long>(bridge_timeouts));
+              static_cast<long long>(bridge_timeouts),
+              zero_as_damping_us < 0 ? -1.0 : (zero_as_damping_us - controller_kill_us) * 1e-3);
   std::printf("HIL hw_bridge SIGKILL -> robot input timeout %.2f ms, applied torque zero %.2f ms\n",
               robot_timeout_us < 0 ? -1.0 : (robot_timeout_us - bridge_kill_us) * 1e-3,
               applied_zero_us < 0 ? -1.0 : (applied_zero_us - bridge_kill_us) * 1e-3);
@@ -324,6 +343,8 @@ TEST_F(TwoHostHil, StandsOnTheBoardThenDampsWhenTheControllerDies) {
   EXPECT_GT(stance_torque, kStanceTorqueNm) << "not standing on its motors before the kill: nothing to measure";
   ASSERT_GE(applied_damping_us, 0) << "torques never settled in damping after the controller died";
   EXPECT_LE(applied_damping_us - controller_kill_us, 15000);
+  EXPECT_TRUE(zero_as_damping_us < 0 || zero_as_damping_us - controller_kill_us > 15000)
+      << "zero torque passes the damping rule on this run: the rule does not tell damping from nothing";
   EXPECT_GE(bridge_timeouts, 1);
   ASSERT_GE(robot_timeout_us, 0) << "the robot never timed out after hw_bridge died";
   EXPECT_NEAR((robot_timeout_us - bridge_kill_us) * 1e-3, 10.5, 1.5);  // 10 ms after the last packet, +1 cycle
@@ -343,7 +364,10 @@ TEST_F(TwoHostHil, StandsOnTheBoardThenDampsWhenTheControllerDies) {
 }
 
 // The SIL velocity test's bounds (tests/system/test_scenarios.cc, VelocityTrackingFromRest) and its radio.
-constexpr double kRideSeconds = 30.0, kStandAfterRideSeconds = 3.0;
+// After the switch to stand the board, rolling at 0.5 m/s, is braked to rest first (controller.yaml's
+// stand_brake_speed rule); the SIL stop from 0.5 m/s is at rest (< 0.05 m/s) 6.0 s after the command (docs/controller.md).
+constexpr double kRideSeconds = 30.0, kStandAfterRideSeconds = 9.0;
+constexpr double kRestSpeed = 0.05, kRestWithinSeconds = 8.0;
 constexpr double kRideSpeed = 0.5;
 // Knob at -0.25: 0.2 + 0.375 * (1.0 - 0.2) = 0.5 m/s speed limit (tools/operator/config/operator.yaml), full stick.
 constexpr char kRideRadio[] = "0:6=1,0=1,4=-0.25";
@@ -385,6 +409,9 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   ASSERT_TRUE(before_release) << "no STATUS_operator\n" << Logs();
   EXPECT_EQ(before_release->detail, "radio: stand") << "on the gantry the mode switch is at stand";
   emulator.Signal(SIGUSR2);  // lowered from the gantry: the radio's schedule starts, the switch goes to ride
+  const int64_t rate_from_us = MonotonicMicros();
+  const int64_t outputs_from = bridge_status.Counter("robot_outputs");
+  const int64_t sends_from = bridge_status.Counter("command_sends") + bridge_status.Counter("period_sends");
   ASSERT_TRUE(SleepWhileAlive(kRideSeconds * 0.5, all)) << "a process exited while riding\n" << Logs();
   const auto riding = operator_status.Latest();
   ASSERT_TRUE(riding);
@@ -398,6 +425,10 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   const int64_t bridge_received = bridge_status.Counter("seq_received");
   const int64_t bridge_lost = bridge_status.Counter("seq_lost");
   const int64_t robot_outputs = bridge_status.Counter("robot_outputs");
+  const double rate_s = (MonotonicMicros() - rate_from_us) * 1e-6;
+  const double states_per_s = (robot_outputs - outputs_from) / rate_s;
+  const double sends_per_s =
+      (bridge_status.Counter("command_sends") + bridge_status.Counter("period_sends") - sends_from) / rate_s;
   emulator.Signal(SIGTERM);
   ASSERT_EQ(emulator.Wait(20), 0) << Logs();
   for (process::ChildProcess* p : {&radio, &controller, &estimator, &bridge}) p->Signal(SIGTERM);
@@ -442,15 +473,30 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   }
   ASSERT_GT(n_last10, 100u) << "the last 10 s of the ride are missing from the trace";
   const double mean_speed = speed_sum / n_last10, rms_error = std::sqrt(speed_sq / n_last10);
+  // At rest after the switch: from the first 100 ms window below kRestSpeed after which every window stays below.
+  double rest_after_s = -1;
+  const size_t window = 200;  // trace rows per 100 ms
+  for (size_t i = trace.RowAt(stand_us) + window; i < trace.size() && trace.Time(i) < end_us; i += window) {
+    const double speed = std::hypot(trace.Value(i, c.board_x) - trace.Value(i - window, c.board_x),
+                                    trace.Value(i, c.board_y) - trace.Value(i - window, c.board_y)) /
+                         std::max((trace.Time(i) - trace.Time(i - window)) * 1e-6, 1e-6);
+    if (speed >= kRestSpeed) {
+      rest_after_s = -1;
+    } else if (rest_after_s < 0) {
+      rest_after_s = (trace.Time(i) - stand_us) * 1e-6;
+    }
+  }
   const double end_speed = std::hypot(
       trace.Value(trace.RowAt(end_us), c.board_x) - trace.Value(trace.RowAt(end_us - 10000), c.board_x),
       trace.Value(trace.RowAt(end_us), c.board_y) - trace.Value(trace.RowAt(end_us - 10000), c.board_y)) / 0.01;
   std::printf("HIL ride: mean speed last 10 s %.4f m/s, RMS error %.4f m/s, lateral drift %.4f m, fell %s, "
-              "board speed %.3f m/s %.0f s after the switch to stand, robot timeouts %zu, late cycles %s "
-              "(max %s us)\n",
+              "board speed %.3f m/s %.0f s after the switch to stand, at rest (< %.2f m/s) %.1f s after it, "
+              "robot timeouts %zu, late cycles %s (max %s us)\n",
               mean_speed, rms_error, lateral_drift, fall_time_s < 0 ? "no" : std::to_string(fall_time_s).c_str(),
-              end_speed, kStandAfterRideSeconds, robot_timeouts, summary["late_cycles"].as<std::string>().c_str(),
-              summary["max_late_us"].as<std::string>().c_str());
+              end_speed, kStandAfterRideSeconds, kRestSpeed, rest_after_s, robot_timeouts,
+              summary["late_cycles"].as<std::string>().c_str(), summary["max_late_us"].as<std::string>().c_str());
+  std::printf("HIL ride: over %.1f s of riding hw_bridge took %.0f state packets/s from the robot and sent %.0f "
+              "command datagrams/s\n", rate_s, states_per_s, sends_per_s);
   std::printf("HIL ride: hw_bridge answer latency p50 %lld p99 %lld max %lld us, late commands %lld of %lld "
               "samples, header received %lld lost %lld; robot cycles with a command %s of %s\n",
               static_cast<long long>(answer_p50), static_cast<long long>(answer_p99),
@@ -463,6 +509,12 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   EXPECT_NEAR(mean_speed, kRideSpeed, 0.05);
   EXPECT_LT(rms_error, 0.05);
   EXPECT_LT(lateral_drift, 0.2);
+  EXPECT_GE(rest_after_s, 0) << "the board was not braked to rest after the switch to stand (" << end_speed
+                             << " m/s at the end)";
+  EXPECT_LE(rest_after_s, kRestWithinSeconds);
+  // The robot's 2 kHz stream both ways: a state every 0.5 ms whether or not a command came, one datagram per state.
+  EXPECT_NEAR(states_per_s, 2000, 100);
+  EXPECT_NEAR(sends_per_s, 2000, 100);
   ASSERT_TRUE(standing);
   EXPECT_EQ(standing->detail, "radio: stand") << "the switch to stand reached the operator";
   EXPECT_LE(robot_timeouts, 2u) << "the robot's own input timeout fired while the stack was up";
