@@ -122,16 +122,9 @@ bool BalanceController::Compute(const BalanceState& state, const BalanceReferenc
     qp_input_.desired_hip_yaw_torque[side] = config_.gains.kp_hip_yaw * (ref.hip_yaw[side] - state.q[iq]) +
                                             config_.gains.kd_hip_yaw * (ref.hip_yaw_rate[side] - state.v[iv]);
   }
+  // The legs' own gravity and bias forces, which the motors hold beside the contact forces.
+  for (int k = 0; k < kNumMotors; ++k) qp_input_.quasi_static_offset[k] = bias_[kNumFloatingBaseDofs + kMotorJoint[k]];
   builder_.Build(qp_input_, &qp_);
-
-  // The builder's consistency term is |tau + Jc^T f|^2; with the legs' gravity it is |tau + Jc^T f - h|^2, which
-  // adds -2 h^T W (tau + Jc^T V rho) to the cost: a gradient term only.
-  Eigen::Matrix<double, kNumMotors, 1> h_motor;
-  for (int k = 0; k < kNumMotors; ++k) h_motor[k] = bias_[kNumFloatingBaseDofs + kMotorJoint[k]];
-  const Eigen::Matrix<double, kNumMotors, 1> wh = config_.weights.quasi_static * h_motor;
-  qp_.gradient.tail<kNumMotors>() -= 2.0 * wh;
-  qp_.gradient.head<qp::kNumEdgeWeights>().noalias() -=
-      2.0 * (qp_input_.contact_jacobian_transpose * qp_.edges).transpose() * wh;
 
   const auto solve_start = std::chrono::steady_clock::now();
   const qp::QpStatus status =
@@ -139,9 +132,9 @@ bool BalanceController::Compute(const BalanceState& state, const BalanceReferenc
   out->qp_solve_time_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - solve_start).count();
   out->qp_iterations = solver_.iterations();
-  const bool solved = status == qp::QpStatus::kSolved;
-  out->qp_status = solved ? 0 : (status == qp::QpStatus::kIterationLimit ? 1 : 2);
-  if (out->qp_status == 2) {
+  out->qp_status = status;
+  // The iteration bound leaves the documented fallback in x_, which is used; any other failure leaves x_ untouched.
+  if (status != qp::QpStatus::kSolved && status != qp::QpStatus::kIterationLimit) {
     solver_.ResetWarmStart();
     out->torque = last_torque_;
     return false;

@@ -196,7 +196,7 @@ void ControllerNode::Tick(const robot_state_t& s, const board_state_t* board, in
   // The planner rides on a ride command and, asked to stand on a rolling board, brakes it to rest first.
   ride_.Update(s.utime, have_board, board_state, hip_yaw, &ref_, &ride_debug_);
   const bool solved = balance_.Compute(state_, ref_, &out_);
-  if (out_.qp_status == 1) status_.Increment(c_qp_fallback_);
+  if (out_.qp_status == qp::QpStatus::kIterationLimit) status_.Increment(c_qp_fallback_);
   if (!solved) status_.Increment(c_qp_failed_);
 
   command_.utime = s.utime;
@@ -239,7 +239,7 @@ void ControllerNode::Tick(const robot_state_t& s, const board_state_t* board, in
   debug_.gait_pad_amplitude = ride_debug_.pad_amplitude;
   debug_.gait_frequency = ride_debug_.frequency;
   debug_.qp_iterations = out_.qp_iterations;
-  debug_.qp_status = static_cast<int8_t>(out_.qp_status);
+  debug_.qp_status = DebugQpStatus(out_.qp_status);
   debug_.qp_solve_time_us = out_.qp_solve_time_us;
   debug_.tick_time_us = static_cast<double>(tick_us);
   debug_pub_.Publish(debug_);

@@ -15,6 +15,7 @@
 #include <csb/qp/active_set_qp.h>
 #include <csb/qp/balance_qp_builder.h>
 
+#include "csb/controller/balance_state.h"
 #include "csb/controller/controller_config.h"
 
 namespace csb::controller {
@@ -31,14 +32,6 @@ struct BalanceReference {
   Eigen::Vector3d com_acceleration{0, 0, 0};  // feedforward: the board's acceleration under the feet, world
 };
 
-// The estimated state the law needs, in the reduced model's coordinates.
-struct BalanceState {
-  cassie_model::ConfigVector q;
-  cassie_model::VelocityVector v;
-  double psi = 0.0;                    // measured rotor angle
-  double psi_rate = 0.0;
-};
-
 struct BalanceOutput {
   std::array<double, kNumMotors> torque{};
   Eigen::Matrix<double, 6, 1> desired_wrench, solved_wrench;
@@ -46,7 +39,8 @@ struct BalanceOutput {
   std::array<double, kNumContactPoints> friction_ratio{}, normal_force{};
   Eigen::Vector3d com, com_desired;
   int qp_iterations = 0;
-  int qp_status = 0;  // 0 solved, 1 iteration bound (fallback), 2 failed (previous solution reused)
+  // kSolved; kIterationLimit: the solver's fallback solution is used; any other: the previous torques are reused.
+  qp::QpStatus qp_status = qp::QpStatus::kSolved;
   double qp_solve_time_us = 0.0;  // wall time of the QP solve alone (the active-set iterations)
 };
 

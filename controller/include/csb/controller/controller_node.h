@@ -19,6 +19,7 @@
 
 #include "csb/controller/balance_controller.h"
 #include "csb/controller/controller_config.h"
+#include "csb/controller/lcm_adapters.h"
 #include "csb/controller/operator_command_gate.h"
 #include "csb/controller/ride_planner.h"
 #include "csb/controller/safety_monitor.h"
