@@ -73,6 +73,29 @@ class ControllerNodeTest : public ::testing::Test {
   const ControllerConfig config_ = LoadControllerConfig(CSB_CONTROLLER_CONFIG);
 };
 
+// A standing Cassie's state for sample `seq` (the joints of the nominal stance, roughly) and its board state,
+// whose heading changes with every sample so that a tick shows which board state it used.
+robot_state_t StandingState(int64_t seq) {
+  robot_state_t s{};
+  s.utime = 1'000'000 + 500 * seq;
+  s.sample_seq = seq;
+  s.pelvis_position[2] = 1.0;
+  s.pelvis_orientation[0] = 1.0;
+  const double stance[7] = {0.0, 0.0, 0.5, -1.2, 0.0, 1.4, -1.6};  // per leg: roll, yaw, pitch, knee, shin, tarsus, toe
+  for (int leg = 0; leg < 2; ++leg)
+    for (int j = 0; j < 7; ++j) s.joint_position[7 * leg + j] = stance[j];
+  return s;
+}
+
+board_state_t BoardStateOf(int64_t seq) {
+  board_state_t b{};
+  b.utime = 1'000'000 + 500 * seq;
+  b.sample_seq = seq;
+  b.theta = M_PI / 2 + 0.02 * static_cast<double>(seq);
+  b.thetad = 0.1;
+  return b;
+}
+
 // Finding 3 of docs/reliability.md: a 100-byte message claiming 2^31 path points made decode() allocate 16 GB,
 // and a negative count threw out of the LCM handler; both ended the process.
 TEST_F(ControllerNodeTest, OperatorCommandsWithImpossibleCountsAreCountedNotDecoded) {
@@ -85,13 +108,25 @@ TEST_F(ControllerNodeTest, OperatorCommandsWithImpossibleCountsAreCountedNotDeco
   const size_t count_offset = negative.size() - 4;  // num_path_points is the last field when there is no path
   negative[count_offset] = negative[count_offset + 1] = negative[count_offset + 2] = negative[count_offset + 3] = 0xff;
   PublishRaw(channel::kOperatorCommand, negative);
-  PublishRaw(channel::kOperatorCommand, Encode(Stand(2)));
+  // The good command asks a damping controller to stand: judged on the first state's arrival, it turns that
+  // state's answer from damping into torques.
+  const robot_state_t robot = StandingState(1);
+  const board_state_t board = BoardStateOf(1);
+  PublishRaw(channel::kOperatorCommand, Encode(Stand(robot.utime)));
+  std::vector<motor_command_t> commands;
+  CheckedSubscription<motor_command_t> sub(&probe_, channel::kMotorCommand,
+                                           [&commands](const motor_command_t& c) { commands.push_back(c); });
+  probe_.publish(channel::kBoardState, &board);
+  probe_.publish(channel::kRobotState, &robot);
   RunNode(&node);
   EXPECT_EQ(Counter("operator_commands_undecodable"), 2);
-  EXPECT_EQ(Counter("operator_commands_rejected"), 0);  // the good one was taken
+  EXPECT_EQ(Counter("operator_commands_rejected"), 0);
+  ASSERT_FALSE(commands.empty()) << "no answer to the state";
+  EXPECT_EQ(commands[0].sample_seq, 1);
+  EXPECT_EQ(commands[0].mode, +motor_command_t::MODE_TORQUE) << "the good command was not taken";
 }
 
-// Item 2 of the reliability issue: malformed, out-of-range, stale and reordered commands are counted by reason.
+// Malformed, out-of-range, stale and reordered commands are each refused and counted by their reason.
 TEST_F(ControllerNodeTest, MalformedStaleAndReorderedOperatorCommandsAreCounted) {
   ASSERT_TRUE(lcm_.good() && probe_.good());
   ControllerNode node(&lcm_, config_, operator_command_t::MODE_DAMPING);
@@ -119,29 +154,6 @@ TEST_F(ControllerNodeTest, MalformedStaleAndReorderedOperatorCommandsAreCounted)
   EXPECT_EQ(Counter("operator_commands_rejected"), 7);
 }
 
-// A standing Cassie's state for sample `seq` (the joints of the nominal stance, roughly) and its board state,
-// whose heading changes with every sample so that a tick shows which board state it used.
-robot_state_t StandingState(int64_t seq) {
-  robot_state_t s{};
-  s.utime = 1'000'000 + 500 * seq;
-  s.sample_seq = seq;
-  s.pelvis_position[2] = 1.0;
-  s.pelvis_orientation[0] = 1.0;
-  const double stance[7] = {0.0, 0.0, 0.5, -1.2, 0.0, 1.4, -1.6};  // per leg: roll, yaw, pitch, knee, shin, tarsus, toe
-  for (int leg = 0; leg < 2; ++leg)
-    for (int j = 0; j < 7; ++j) s.joint_position[7 * leg + j] = stance[j];
-  return s;
-}
-
-board_state_t BoardStateOf(int64_t seq) {
-  board_state_t b{};
-  b.utime = 1'000'000 + 500 * seq;
-  b.sample_seq = seq;
-  b.theta = M_PI / 2 + 0.02 * static_cast<double>(seq);
-  b.thetad = 0.1;
-  return b;
-}
-
 // The commands a fresh controller (standing) sends for samples 1..n published with each board state before
 // (board_first) or after its robot state.
 std::vector<motor_command_t> CommandsFor(const ControllerConfig& config, int n, bool board_first) {
@@ -163,8 +175,8 @@ std::vector<motor_command_t> CommandsFor(const ControllerConfig& config, int n, 
   return commands;
 }
 
-// Item 2 of the transport issue: over one socket per channel the board state may come before or after its robot
-// state; the commands must not depend on which. (Before the pairing, the robot-first order ticked each sample
+// Over one socket per channel the board state may come before or after its robot state; the commands must not
+// depend on which. (Before the pairing, the robot-first order ticked each sample
 // with the previous sample's board heading.) Damping after the last sample (the state goes stale) is not counted.
 TEST_F(ControllerNodeTest, CommandsDoNotDependOnWhetherTheBoardStateCameFirst) {
   constexpr int kSamples = 20;
@@ -191,9 +203,8 @@ TEST_F(ControllerNodeTest, CommandsDoNotDependOnWhetherTheBoardStateCameFirst) {
   EXPECT_GT(largest_torque, 1.0);  // the law acted on the states (a silent controller would pass the comparison)
 }
 
-// Item 5 of the transport issue: when the state stops (a dead estimator), the controller damps the motors itself,
-// at the robot's rate, instead of going silent until the robot's 10 ms input timeout zeroes them; and not before
-// stale_state_ms.
+// When the state stops (a dead estimator), the controller damps the motors itself, at the robot's rate, instead of
+// going silent until the robot's 10 ms input timeout zeroes them; and not before stale_state_ms.
 TEST_F(ControllerNodeTest, StaleStateIsAnsweredWithDampingCommands) {
   ASSERT_TRUE(lcm_.good() && probe_.good());
   std::vector<std::pair<int64_t, motor_command_t>> commands;

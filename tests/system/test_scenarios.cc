@@ -59,7 +59,7 @@ void ExpectEveryStepAnswered(const YAML::Node& m) {
   EXPECT_EQ(m["qp_failures"].as<int>(), 0);
 }
 
-// Issue: controller, item 5. Standing on the board for 20 s with the real estimator.
+// Standing on the board for 20 s with the real estimator: upright, the board held, the feet inside the cone.
 TEST(System, StandsOnTheBoardFor20Seconds) {
   const YAML::Node m = RunScenario("stand");
   ASSERT_TRUE(m);
@@ -89,7 +89,7 @@ TEST(System, RecoversFromALateralPush) {
   EXPECT_LT(m["torque_limit_ratio_max"].as<double>(), 0.8);     // measured 0.38
 }
 
-// Issue: riding. Velocity tracking from rest (paper Fig. 5): 0.5 m/s held over the last 10 s of 30 s.
+// Velocity tracking from rest (paper Fig. 5): 0.5 m/s held over the last 10 s of 30 s.
 TEST(System, VelocityTrackingFromRest) {
   const YAML::Node m = RunScenario("velocity");
   ASSERT_TRUE(m);
