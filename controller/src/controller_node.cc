@@ -67,7 +67,8 @@ void ControllerNode::OnOperator(const operator_command_t& command) {
       if (command.mode == operator_command_t::MODE_STAND && mode_ != operator_command_t::MODE_STAND)
         safety_.ResetTrip();
       mode_ = command.mode;
-      ride_.SetOperatorCommand(command);
+      FromMessage(command, &ride_command_);
+      ride_.SetCommand(ride_command_, PathOf(command));
       return;
     case OperatorVerdict::kNoClockYet:  // before the first state: judged on its arrival (once, not counted)
       pending_operator_ = command;
@@ -144,11 +145,7 @@ void ControllerNode::PublishDamping(int64_t sample_seq, int64_t utime, SafetyVer
   command_.utime = utime;
   command_.sample_seq = sample_seq;
   command_.command_seq = command_seq_++;
-  command_.mode = motor_command_t::MODE_DAMPING;
-  for (int k = 0; k < kNumMotors; ++k) {
-    command_.torque[k] = 0.0;
-    command_.damping[k] = config_.safety.damping_gain;
-  }
+  ToDampingCommand(config_.safety.damping_gain, &command_);
   command_pub_.Publish(command_);
   status_.Increment(c_damping_);
   SetState(process_status_t::STATE_DAMPING, why == SafetyVerdict::kOk ? "operator: damping" : ToString(why));
@@ -160,41 +157,33 @@ void ControllerNode::Tick(const robot_state_t& s, const board_state_t* board, in
   status_.Set(c_paired_, pairing_.paired());
   status_.Set(c_unpaired_, pairing_.unpaired());
   const bool have_board = board != nullptr;
-  static const board_state_t kNoBoard{};
-  const board_state_t& board_state = have_board ? *board : kNoBoard;
+  board_ = BoardState{};
+  if (have_board) FromMessage(*board, &board_);
+  FromMessage(s, &state_);
+  state_.psi = board_.psi;
+  state_.psi_rate = board_.psid;
   last_stale_damping_us_ = -1;
   last_sample_seq_ = s.sample_seq;
   last_utime_ = s.utime;
   const bool expired = operator_gate_.Expired();
   if (expired && !operator_expired_) status_.Increment(c_operator_expired_);  // the ride planner stops riding
   operator_expired_ = expired;
-  const SafetyVerdict verdict = safety_.CheckState(s, received_us);
+  const SafetyVerdict verdict = safety_.CheckState(state_, received_us);
   if (verdict != SafetyVerdict::kOk || mode_ == operator_command_t::MODE_DAMPING ||
       mode_ == operator_command_t::MODE_IDLE) {
     PublishDamping(s.sample_seq, s.utime, verdict);
     return;
   }
-  for (int i = 0; i < 3; ++i) {
-    state_.q[i] = s.pelvis_position[i];
-    state_.v[i] = s.pelvis_velocity[i];
-    state_.v[3 + i] = s.pelvis_angular_velocity[i];
-  }
-  for (int i = 0; i < 4; ++i) state_.q[3 + i] = s.pelvis_orientation[i];
-  for (int j = 0; j < kNumLegJoints; ++j) {
-    state_.q[7 + j] = s.joint_position[j];
-    state_.v[6 + j] = s.joint_velocity[j];
-  }
-  state_.psi = have_board ? board_state.psi : 0.0;
-  state_.psi_rate = have_board ? board_state.psid : 0.0;
-  ref_.board_heading = have_board ? board_state.theta : 0.0;
-  ref_.board_heading_rate = have_board ? board_state.thetad : 0.0;
+  ref_.board_heading = board_.theta;
+  ref_.board_heading_rate = board_.thetad;
   // In a turn the feet accelerate towards the centre with the board: omega x v (the CoM must follow it).
-  ref_.com_acceleration = have_board ? Eigen::Vector3d(-board_state.thetad * board_state.yd, board_state.thetad * board_state.xd, 0.0)
-                                      : Eigen::Vector3d::Zero();
+  ref_.com_acceleration = have_board ? Eigen::Vector3d(-board_.thetad * board_.yd, board_.thetad * board_.xd, 0.0)
+                                     : Eigen::Vector3d::Zero();
 
-  const std::array<double, 2> hip_yaw = {s.joint_position[kLeftHipYaw], s.joint_position[kRightHipYaw]};
+  const std::array<double, 2> hip_yaw = {state_.q[cassie_model::JointQ(kLeftHipYaw)],
+                                         state_.q[cassie_model::JointQ(kRightHipYaw)]};
   // The planner rides on a ride command and, asked to stand on a rolling board, brakes it to rest first.
-  ride_.Update(s.utime, have_board, board_state, hip_yaw, &ref_, &ride_debug_);
+  ride_.Update(s.utime, have_board, operator_gate_.CommandFresh(), board_, hip_yaw, &ref_, &ride_debug_);
   const bool solved = balance_.Compute(state_, ref_, &out_);
   if (out_.qp_status == qp::QpStatus::kIterationLimit) status_.Increment(c_qp_fallback_);
   if (!solved) status_.Increment(c_qp_failed_);
@@ -202,11 +191,7 @@ void ControllerNode::Tick(const robot_state_t& s, const board_state_t* board, in
   command_.utime = s.utime;
   command_.sample_seq = s.sample_seq;
   command_.command_seq = command_seq_++;
-  command_.mode = motor_command_t::MODE_TORQUE;
-  for (int k = 0; k < kNumMotors; ++k) {
-    command_.torque[k] = out_.torque[k];
-    command_.damping[k] = config_.safety.damping_gain;
-  }
+  ToTorqueCommand(out_.torque, config_.safety.damping_gain, &command_);
   command_pub_.Publish(command_);
   SetState(process_status_t::STATE_OK, "balancing");
 
@@ -217,30 +202,7 @@ void ControllerNode::Tick(const robot_state_t& s, const board_state_t* board, in
   debug_.utime = s.utime;
   debug_.sample_seq = s.sample_seq;
   debug_.mode = mode_;
-  for (int i = 0; i < 6; ++i) {
-    debug_.desired_wrench[i] = out_.desired_wrench[i];
-    debug_.solved_wrench[i] = out_.solved_wrench[i];
-  }
-  for (int i = 0; i < kNumContactPoints; ++i) {
-    for (int k = 0; k < 3; ++k) debug_.contact_force[3 * i + k] = out_.contact_force[i][k];
-    debug_.friction_ratio[i] = out_.friction_ratio[i];
-    debug_.normal_force[i] = out_.normal_force[i];
-  }
-  for (int k = 0; k < 3; ++k) {
-    debug_.com_position[k] = out_.com[k];
-    debug_.com_desired[k] = out_.com_desired[k];
-  }
-  debug_.gait_phase = ride_debug_.phase;
-  debug_.gait_amplitude = ride_debug_.amplitude;
-  debug_.gait_offset = ride_debug_.offset;
-  debug_.lean_angle = ride_debug_.lean;
-  debug_.turn_curvature = ride_debug_.curvature;
-  debug_.gait_rotor_amplitude = ride_debug_.rotor_amplitude;
-  debug_.gait_pad_amplitude = ride_debug_.pad_amplitude;
-  debug_.gait_frequency = ride_debug_.frequency;
-  debug_.qp_iterations = out_.qp_iterations;
-  debug_.qp_status = DebugQpStatus(out_.qp_status);
-  debug_.qp_solve_time_us = out_.qp_solve_time_us;
+  ToDebugMessage(out_, ride_debug_, &debug_);
   debug_.tick_time_us = static_cast<double>(tick_us);
   debug_pub_.Publish(debug_);
 }

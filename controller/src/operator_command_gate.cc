@@ -22,6 +22,10 @@ bool OperatorCommandGate::Expired() const {
   return have_taken_ && have_state_time_ && MicrosBetween(last_taken_utime_, state_utime_) > timeout_us_;
 }
 
+bool OperatorCommandGate::CommandFresh() const {
+  return have_taken_ && have_state_time_ && MicrosBetween(last_taken_utime_, state_utime_) < timeout_us_;
+}
+
 const char* ToString(OperatorVerdict verdict) {
   switch (verdict) {
     case OperatorVerdict::kAccepted: return "accepted";

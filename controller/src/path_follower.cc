@@ -7,30 +7,34 @@ namespace csb::controller {
 
 // FNV-1a over the command's path bytes: a different path (any point moved, a point more, open or closed) is
 // taken, the same one resent every operator cycle is not, without keeping a copy of the raw points.
-uint64_t PathFollower::Signature(const operator_command_t& c) {
+uint64_t PathFollower::Signature(const double* x, const double* y, int32_t count, bool path_closed) {
   uint64_t h = 1469598103934665603ull;
   auto mix = [&h](const void* data, size_t bytes) {
     const unsigned char* p = static_cast<const unsigned char*>(data);
     for (size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
   };
-  const int32_t n = c.num_path_points;
-  const int8_t closed = c.path_closed ? 1 : 0;
+  const int32_t n = count;
+  const int8_t closed = path_closed ? 1 : 0;
   mix(&n, sizeof n);
   mix(&closed, sizeof closed);
   if (n > 0) {
-    mix(c.path_x.data(), sizeof(double) * n);
-    mix(c.path_y.data(), sizeof(double) * n);
+    mix(x, sizeof(double) * n);
+    mix(y, sizeof(double) * n);
   }
   return h;
 }
 
 void PathFollower::SetPath(const operator_command_t& c) {
-  const uint64_t signature = Signature(c);
+  SetPath(c.path_x.data(), c.path_y.data(), c.num_path_points, c.path_closed);
+}
+
+void PathFollower::SetPath(const double* x, const double* y, int32_t count, bool closed) {
+  const uint64_t signature = Signature(x, y, count, closed);
   if (have_signature_ && signature == signature_) return;
   signature_ = signature;
   have_signature_ = true;
   progress_ = -1;
-  if (c.num_path_points < 2 || !path_.Assign(c.path_x.data(), c.path_y.data(), c.num_path_points, c.path_closed))
+  if (count < 2 || !path_.Assign(x, y, count, closed))
     path_.Clear();
 }
 

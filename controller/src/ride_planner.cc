@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include <csb/cassie_joints.h>
 #include <csb/geometry.h>
 #include <csb/snakeboard/turning.h>
 
 namespace csb::controller {
 namespace {
 
-constexpr double kHipYawRange = 0.38;  // rad, inside the joint's +-0.39
+// The hip-yaw references stop about 0.013 rad inside the joint's range (csb::kHipYawRange, 0.3927 rad), so that a
+// reference at the clamp does not drive the joint onto its stop.
+constexpr double kHipYawReferenceLimit = 0.38;  // rad
+static_assert(kHipYawReferenceLimit < kHipYawRange);
 constexpr double kMaxPadSlip = 0.3;    // rad: beyond this the pad reading is not believed
 // On a path: the desired speed falls as sqrt(2 a d) over the last metres, so the board stops at the end.
 constexpr double kPathStopDeceleration = 0.08;  // m/s^2
@@ -36,7 +40,7 @@ double RidePlanner::Frequency(double speed) const {
 }
 
 // The board's heading (unwrapped), its lateral position and their references, each averaged over one period.
-void RidePlanner::AverageOverCycle(const board_state_t& b, double dt) {
+void RidePlanner::AverageOverCycle(const BoardState& b, double dt) {
   // Until the operator has spoken, the references are the board's own state: no error to act on.
   const double theta_d = have_cmd_ ? cmd_.desired_heading : b.theta;
   const double lateral_d = have_cmd_ ? cmd_.desired_lateral : b.x;
@@ -82,7 +86,7 @@ double RidePlanner::DesiredSpeed() const {
 // The steering offset c: eq. 20 on the heading; with the lateral loop on, the desired heading is bent towards the
 // desired lateral position (x_d along world x, the paper's X-Y controller) before the heading loop. The offset is
 // slew-limited: the pads turn the wheel axles, and a step in c at speed is a step in the feet's lateral force.
-double RidePlanner::Offset(const board_state_t& b, double dt, bool active) {
+double RidePlanner::Offset(const BoardState& b, double dt, bool active) {
   double c = 0.0;
   if (active && path_.active()) {
     double heading_error = 0, rate_error = 0, lateral_term = 0, curvature = 0;
@@ -149,12 +153,11 @@ RidePlanner::Gait RidePlanner::ShapeGait(double a, double c, double speed, doubl
   return g;
 }
 
-void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, const std::array<double, 2>& hip_yaw,
-                         BalanceReference* ref, RideDebug* debug) {
+void RidePlanner::Update(int64_t utime, bool riding, bool command_fresh, const BoardState& b,
+                         const std::array<double, 2>& hip_yaw, BalanceReference* ref, RideDebug* debug) {
   const double dt = last_utime_ < 0 ? 0.0 : std::clamp((utime - last_utime_) * 1e-6, 0.0, 0.01);
   last_utime_ = utime;
-  const bool fresh = have_cmd_ && (utime - cmd_.utime) * 1e-6 < s_.operator_timeout;
-  const bool ride = riding && fresh && cmd_.mode == operator_command_t::MODE_RIDE;
+  const bool ride = riding && command_fresh && have_cmd_ && cmd_.ride;
   // Asked to stand, or left without a fresh command, on a rolling board (after a ride, or pushed): brake to rest
   // first, straight ahead, then stand. Hysteresis: braking starts above stand_brake_speed, ends below stop_speed.
   if (ride || !riding) {
@@ -201,8 +204,10 @@ void RidePlanner::Update(int64_t utime, bool riding, const board_state_t& b, con
     const double slip = ride ? phi[leg] - b.psi - hip_yaw[leg] : 0.0;
     pad_slip_[leg] += slip_alpha * (std::clamp(slip, -kMaxPadSlip, kMaxPadSlip) - pad_slip_[leg]);
   }
-  ref->hip_yaw[front] = std::clamp(c + gait.front * sn - pad_slip_[front], -kHipYawRange, kHipYawRange);
-  ref->hip_yaw[back] = std::clamp(-c + gait.back * sn - pad_slip_[back], -kHipYawRange, kHipYawRange);
+  ref->hip_yaw[front] = std::clamp(c + gait.front * sn - pad_slip_[front], -kHipYawReferenceLimit,
+                                 kHipYawReferenceLimit);
+  ref->hip_yaw[back] = std::clamp(-c + gait.back * sn - pad_slip_[back], -kHipYawReferenceLimit,
+                                  kHipYawReferenceLimit);
   ref->hip_yaw_rate[front] = gait.front * w * cs;
   ref->hip_yaw_rate[back] = gait.back * w * cs;
 

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include <csb/lcm_util/finite.h>
-
 namespace csb::controller {
 
 const char* ToString(SafetyVerdict v) {
@@ -16,10 +14,8 @@ const char* ToString(SafetyVerdict v) {
   return "unknown";
 }
 
-bool StateIsFinite(const robot_state_t& s) {
-  return AllFinite(s.pelvis_position) && AllFinite(s.pelvis_orientation) && AllFinite(s.pelvis_velocity) &&
-         AllFinite(s.pelvis_angular_velocity) && AllFinite(s.joint_position) && AllFinite(s.joint_velocity);
-}
+// The robot's part only: the board's angles are checked where its state arrives.
+bool StateIsFinite(const BalanceState& s) { return s.q.allFinite() && s.v.allFinite(); }
 
 double PelvisTilt(const double* q) {
   // Scaled by its largest component first, so that squaring cannot overflow (a huge but finite quaternion would
@@ -38,10 +34,10 @@ double PelvisTilt(const double* q) {
   return std::acos(std::fmax(-1.0, std::fmin(1.0, czz)));
 }
 
-SafetyVerdict SafetyMonitor::CheckState(const robot_state_t& state, int64_t now_us) {
+SafetyVerdict SafetyMonitor::CheckState(const BalanceState& state, int64_t now_us) {
   if (!StateIsFinite(state)) return SafetyVerdict::kNonFinite;
   last_state_us_ = now_us;
-  if (PelvisTilt(state.pelvis_orientation) > settings_.max_tilt_rad) tilt_tripped_ = true;
+  if (PelvisTilt(state.q.data() + cassie_model::kPelvisQuaternionQ) > settings_.max_tilt_rad) tilt_tripped_ = true;
   return tilt_tripped_ ? SafetyVerdict::kTiltTrip : SafetyVerdict::kOk;
 }
 

@@ -34,7 +34,7 @@ endforeach()
 # loop (controller.node.*, in a private network namespace).
 if(TARGET csb_controller)
   add_executable(test_controller controller_config_test.cc safety_monitor_test.cc operator_command_gate_test.cc
-                 sample_pairing_test.cc)
+                 sample_pairing_test.cc lcm_adapters_test.cc)
   target_link_libraries(test_controller PRIVATE csb_controller yaml-cpp GTest::gtest_main)
   target_compile_definitions(test_controller PRIVATE
     CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/controller/config/controller.yaml" CSB_MODEL_DIR="${CSB_MODEL_DIR}")

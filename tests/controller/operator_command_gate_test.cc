@@ -150,5 +150,23 @@ TEST(OperatorCommandGate, TheLastCommandExpiresAfterTheTimeoutOfStateTime) {
   EXPECT_FALSE(gate.Expired());
 }
 
+// The ride planner rides only on a fresh command: younger than the timeout on the state's clock, none before the
+// first command taken, and not at the timeout itself (where Expired is not yet true either).
+TEST(OperatorCommandGate, ACommandIsFreshUntilTheTimeout) {
+  OperatorCommandGate gate(kTimeout);
+  gate.OnStateTime(1'000'000);
+  EXPECT_FALSE(gate.CommandFresh());
+  ASSERT_EQ(gate.Check(Ride(1'000'000)), OperatorVerdict::kAccepted);
+  EXPECT_TRUE(gate.CommandFresh());
+  gate.OnStateTime(1'499'999);
+  EXPECT_TRUE(gate.CommandFresh());
+  gate.OnStateTime(1'500'000);
+  EXPECT_FALSE(gate.CommandFresh());
+  gate.OnStateTime(1'600'000);
+  EXPECT_FALSE(gate.CommandFresh());
+  ASSERT_EQ(gate.Check(Ride(1'600'000)), OperatorVerdict::kAccepted);
+  EXPECT_TRUE(gate.CommandFresh());
+}
+
 }  // namespace
 }  // namespace csb::controller

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "csb/controller/controller_config.h"
+#include "csb/controller/lcm_adapters.h"
+#include "csb/controller/operator_command_gate.h"
 
 namespace csb::controller {
 namespace {
@@ -18,26 +20,34 @@ constexpr int64_t kTickUs = 500;
 
 class RidePlannerTest : public ::testing::Test {
  protected:
-  RidePlannerTest() : settings_(LoadControllerConfig(CSB_CONTROLLER_CONFIG).ride), planner_(settings_) {
+  RidePlannerTest()
+      : settings_(LoadControllerConfig(CSB_CONTROLLER_CONFIG).ride),
+        planner_(settings_),
+        gate_(settings_.operator_timeout) {
     cmd_.mode = operator_command_t::MODE_RIDE;
     cmd_.desired_heading = M_PI / 2;
     board_.theta = M_PI / 2;
     board_.speed = 0.5;
     board_.yd = 0.5;
   }
-  // Runs for `seconds`, refreshing the operator command (stamped now) every 20 ms like the operator does.
+  // Runs for `seconds`, refreshing the operator command (stamped now) every 20 ms like the operator does; the
+  // operator gate judges each command and its freshness on the tick's clock, as in the controller node.
   void Run(double seconds, bool refresh_operator = true) {
     const int ticks = static_cast<int>(std::lround(seconds / kDt));
     for (int k = 0; k < ticks; ++k) {
       utime_ += kTickUs;
       cmd_.desired_heading += turn_rate_ * kDt;  // a turning command that the board follows exactly
       board_.theta += turn_rate_ * kDt;
+      gate_.OnStateTime(utime_);
       if (refresh_operator && utime_ % 20000 == 0) {
         cmd_.utime = utime_;
-        planner_.SetOperatorCommand(cmd_);
+        ASSERT_EQ(gate_.Check(cmd_), OperatorVerdict::kAccepted);
+        RideCommand command;
+        FromMessage(cmd_, &command);
+        planner_.SetCommand(command, PathOf(cmd_));
       }
       const double previous_offset = debug_.offset;
-      planner_.Update(utime_, true, board_, hip_yaw_, &ref_, &debug_);
+      planner_.Update(utime_, true, gate_.CommandFresh(), board_, hip_yaw_, &ref_, &debug_);
       max_offset_step_ = std::max(max_offset_step_, std::fabs(debug_.offset - previous_offset));
       max_joint_ = std::max({max_joint_, std::fabs(ref_.hip_yaw[0]), std::fabs(ref_.hip_yaw[1])});
     }
@@ -45,8 +55,9 @@ class RidePlannerTest : public ::testing::Test {
 
   RideSettings settings_;
   RidePlanner planner_;
+  OperatorCommandGate gate_;
   operator_command_t cmd_{};
-  board_state_t board_{};
+  BoardState board_{};
   BalanceReference ref_{};
   RideDebug debug_{};
   std::array<double, 2> hip_yaw_{};  // measured (left, right)

@@ -45,8 +45,10 @@ TEST(PelvisTilt, ZeroOrNonFiniteQuaternionReadsAsFullyTilted) {
 
 TEST(SafetyMonitor, OverflowingQuaternionTripsTheTiltEnvelope) {
   SafetyMonitor monitor(SafetySettings{20.0, 0.5, 4.0});
-  robot_state_t s{};
-  s.pelvis_orientation[0] = s.pelvis_orientation[1] = 5.9e170;  // 90 degrees of roll
+  BalanceState s;
+  s.q.setZero();
+  s.v.setZero();
+  s.q[cassie_model::kPelvisQuaternionQ] = s.q[cassie_model::kPelvisQuaternionQ + 1] = 5.9e170;  // 90 deg of roll
   EXPECT_EQ(monitor.CheckState(s, 1000), SafetyVerdict::kTiltTrip);
   EXPECT_TRUE(monitor.tilt_tripped());
 }

@@ -10,6 +10,7 @@
 #include <csb/robot_state_t.hpp>
 
 #include "check.h"
+#include "csb/controller/lcm_adapters.h"
 #include "csb/controller/safety_monitor.h"
 #include "fuzz_input.h"
 
@@ -47,10 +48,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       CSB_FUZZ_CHECK(monitor.CheckIdle(now) != csb::controller::SafetyVerdict::kNonFinite);
       continue;
     }
+    csb::controller::BalanceState balance_state;
+    csb::controller::FromMessage(state, &balance_state);
     const bool was_tripped = monitor.tilt_tripped();
-    const csb::controller::SafetyVerdict verdict = monitor.CheckState(state, now);
+    const csb::controller::SafetyVerdict verdict = monitor.CheckState(balance_state, now);
     if (verdict == csb::controller::SafetyVerdict::kOk) {
-      CSB_FUZZ_CHECK(csb::controller::StateIsFinite(state));
+      CSB_FUZZ_CHECK(csb::controller::StateIsFinite(balance_state));
       CSB_FUZZ_CHECK(!was_tripped);
       const double* q = state.pelvis_orientation;
       if (!(ReferenceTilt(q) <= kMaxTilt + 1e-9))

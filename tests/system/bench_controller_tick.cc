@@ -11,6 +11,9 @@
 
 #include "controller_fixture.h"
 
+// The one command, stamped at 0, is fresh for the shipped 0.5 s operator timeout (1000 ticks).
+constexpr int kFreshTicks = 1000;
+
 int main() {
   csb::testing::ControllerFixture f;
   const std::string error = f.Load();
@@ -21,12 +24,12 @@ int main() {
   csb::controller::BalanceController balance(f.config, *f.model);
   csb::controller::RidePlanner ride(f.config.ride);
   const std::array<double, 2> hip_yaw = {0.0, 0.0};
-  csb::operator_command_t cmd{};
-  cmd.mode = csb::operator_command_t::MODE_RIDE;
+  csb::controller::RideCommand cmd;
+  cmd.ride = true;
   cmd.speed_loop = cmd.heading_loop = cmd.lean = true;
   cmd.desired_speed = 0.5;
   cmd.desired_heading = f.board.theta;
-  ride.SetOperatorCommand(cmd);
+  ride.SetCommand(cmd, csb::controller::PathPoints{});
 
   std::mt19937 rng(1);
   std::normal_distribution<double> noise(0.0, 1.0);
@@ -41,7 +44,7 @@ int main() {
     for (int i = 7; i < csb::cassie_model::kNq; ++i) s.q[i] += 2e-4 * noise(rng);
     f.board.speed = 0.3;
     const auto start = std::chrono::steady_clock::now();
-    ride.Update(k * 500, true, f.board, hip_yaw, &ref, &debug);
+    ride.Update(k * 500, true, k < kFreshTicks, f.board, hip_yaw, &ref, &debug);
     balance.Compute(s, ref, &out);
     tick_us[k] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     iterations[k] = out.qp_iterations;

@@ -1,5 +1,6 @@
 // A realistic controller input for benchmarks and the allocation test: Cassie standing on the board as placed by
-// the simulator, in the controller's reduced coordinates, and the controller built from its shipped config.
+// the simulator, converted as `estimator --from-truth` and the controller node convert it, and the controller built
+// from its shipped config.
 #pragma once
 
 #include <memory>
@@ -9,7 +10,10 @@
 #include <csb/cassie_model/cassie_model.h>
 #include <csb/controller/balance_controller.h>
 #include <csb/controller/controller_config.h>
+#include <csb/controller/lcm_adapters.h>
+#include <csb/estimator/lcm_adapters.h>
 #include <csb/ground_truth_t.hpp>
+#include <csb/robot_state_t.hpp>
 
 #include "cassie_board_sim.h"
 
@@ -19,7 +23,7 @@ struct ControllerFixture {
   controller::ControllerConfig config;
   std::unique_ptr<cassie_model::CassieModel> model;
   controller::BalanceState state;
-  board_state_t board{};
+  controller::BoardState board;
 
   // Returns an empty string on success, else the error.
   std::string Load() {
@@ -28,19 +32,15 @@ struct ControllerFixture {
     std::string error;
     auto sim = CassieBoardSim::Load(std::string(CSB_MODEL_DIR) + "/scene_flat.xml", &error);
     if (!sim || !sim->ResetToStandingPose(&error)) return error;
-    ground_truth_t t;
-    sim->ReadGroundTruth(&t);
-    for (int i = 0; i < 3; ++i) {
-      state.q[i] = t.pelvis_position[i];
-      state.v[i] = t.pelvis_velocity[i];
-      state.v[3 + i] = t.pelvis_angular_velocity[i];
-    }
-    for (int i = 0; i < 4; ++i) state.q[3 + i] = t.pelvis_orientation[i];
-    for (int j = 0; j < kNumLegJoints; ++j) {
-      state.q[7 + j] = t.joint_position[j];
-      state.v[6 + j] = t.joint_velocity[j];
-    }
-    board.theta = t.board_planar[2];
+    ground_truth_t truth;
+    sim->ReadGroundTruth(&truth);
+    robot_state_t robot{};
+    board_state_t board_msg{};
+    if (!estimator::TruthToStates(truth, &robot, &board_msg)) return "malformed ground truth";
+    controller::FromMessage(robot, &state);
+    controller::FromMessage(board_msg, &board);
+    state.psi = board.psi;
+    state.psi_rate = board.psid;
     return "";
   }
 };

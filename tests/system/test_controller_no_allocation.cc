@@ -18,18 +18,22 @@
 namespace csb {
 namespace {
 
+// The one command, stamped at 0, is fresh for the shipped 0.5 s operator timeout (1000 ticks): the riding path and,
+// after it, the standing one are both ticked.
+constexpr int kFreshTicks = 1000;
+
 TEST(ControllerRealTime, TicksDoNotAllocate) {
   testing::ControllerFixture f;
   ASSERT_EQ(f.Load(), "");
   controller::BalanceController balance(f.config, *f.model);
   controller::RidePlanner ride(f.config.ride);
   const std::array<double, 2> hip_yaw = {0.0, 0.0};
-  operator_command_t cmd{};
-  cmd.mode = operator_command_t::MODE_RIDE;
+  controller::RideCommand cmd;
+  cmd.ride = true;
   cmd.speed_loop = cmd.heading_loop = cmd.lateral_loop = cmd.lean = true;
   cmd.desired_speed = 0.5;
   cmd.desired_heading = f.board.theta;
-  ride.SetOperatorCommand(cmd);
+  ride.SetCommand(cmd, controller::PathPoints{});
   controller::BalanceReference ref;
   controller::BalanceOutput out;
   controller::RideDebug debug;
@@ -37,7 +41,7 @@ TEST(ControllerRealTime, TicksDoNotAllocate) {
   std::normal_distribution<double> noise(0.0, 0.01);
   // Warm-up ticks may size buffers once.
   for (int k = 0; k < 10; ++k) {
-    ride.Update(k * 500, true, f.board, hip_yaw, &ref, &debug);
+    ride.Update(k * 500, true, k < kFreshTicks, f.board, hip_yaw, &ref, &debug);
     balance.Compute(f.state, ref, &out);
   }
   const long before = csb::testing::HeapRequests();
@@ -45,12 +49,12 @@ TEST(ControllerRealTime, TicksDoNotAllocate) {
     controller::BalanceState s = f.state;
     for (int i = 0; i < cassie_model::kNv; ++i) s.v[i] += noise(rng);
     f.board.speed = 0.3 + noise(rng);
-    ride.Update(k * 500, true, f.board, hip_yaw, &ref, &debug);
+    ride.Update(k * 500, true, k < kFreshTicks, f.board, hip_yaw, &ref, &debug);
     balance.Compute(s, ref, &out);
   }
   EXPECT_EQ(csb::testing::HeapRequests() - before, 0);
   EXPECT_TRUE(csb::testing::CounterSeesNewAndMalloc()) << "the counter is blind: this check could not fail";
-  EXPECT_EQ(out.qp_status, 0);
+  EXPECT_EQ(out.qp_status, qp::QpStatus::kSolved);
 }
 
 }  // namespace

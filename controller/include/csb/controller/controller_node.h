@@ -80,6 +80,8 @@ class ControllerNode {
   bool have_pending_operator_ = false;
   bool operator_expired_ = false;
   BalanceState state_;
+  BoardState board_;
+  RideCommand ride_command_;
   BalanceReference ref_;
   BalanceOutput out_;
   motor_command_t command_{};

@@ -59,6 +59,9 @@ class OperatorCommandGate {
   // True once the last command taken is older than the timeout on the controller's clock (the ride planner then
   // stops riding); false while no command was taken.
   bool Expired() const;
+  // True while the last command taken is younger than the timeout on the controller's clock: the ride planner
+  // rides on it only then. False while no command was taken.
+  bool CommandFresh() const;
 
  private:
   double timeout_us_;

@@ -36,6 +36,8 @@ class PathFollower {
 
   // Takes the command's path when it differs from the one held; no path (fewer than two points) stops following.
   void SetPath(const operator_command_t& command);
+  // The same for `count` points x, y (world, m), joined last to first when closed.
+  void SetPath(const double* x, const double* y, int32_t count, bool closed);
   bool active() const { return !path_.empty(); }
   const path_planning::Path& path() const { return path_; }
 
@@ -47,7 +49,7 @@ class PathFollower {
   static double StopSpeed(double desired, double remaining, double deceleration);
 
  private:
-  static uint64_t Signature(const operator_command_t& command);
+  static uint64_t Signature(const double* x, const double* y, int32_t count, bool closed);
 
   path_planning::Path path_;
   uint64_t signature_ = 0;

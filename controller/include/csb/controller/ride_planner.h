@@ -12,18 +12,16 @@
 // that every hip stays inside its range.
 #pragma once
 
-#include <csb/board_state_t.hpp>
-#include <csb/operator_command_t.hpp>
-
 #include <array>
+#include <cstdint>
 
 #include "csb/controller/balance_controller.h"
 #include "csb/controller/cycle_average.h"
 #include "csb/controller/path_follower.h"
+#include "csb/controller/ride_inputs.h"
 #include "csb/controller/ride_settings.h"
 
 namespace csb::controller {
-
 
 struct RideDebug {
   double phase = 0, amplitude = 0, offset = 0, lean = 0, curvature = 0;
@@ -33,17 +31,21 @@ struct RideDebug {
 class RidePlanner {
  public:
   explicit RidePlanner(const RideSettings& s) : s_(s) {}
-  void SetOperatorCommand(const operator_command_t& cmd) {
-    cmd_ = cmd, have_cmd_ = true;
-    path_.SetPath(cmd);
+  // The operator's command as the operator gate took it, with its path (followed from the start when it differs
+  // from the one held).
+  void SetCommand(const RideCommand& command, const PathPoints& path) {
+    cmd_ = command, have_cmd_ = true;
+    path_.SetPath(path.x, path.y, path.count, path.closed);
   }
   // One control tick at message time utime: fills the gait part of `ref` (heading fields are set by the caller).
-  // hip_yaw: the measured hip-yaw angles (left, right), for the feet's slip on the pads.
-  void Update(int64_t utime, bool riding, const board_state_t& board, const std::array<double, 2>& hip_yaw,
-              BalanceReference* ref, RideDebug* debug);
+  // riding: a board state came for this tick; command_fresh: the last command taken is within the operator timeout
+  // (the gate's judgement), else the planner stands. hip_yaw: the measured hip-yaw angles (left, right), for the
+  // feet's slip on the pads.
+  void Update(int64_t utime, bool riding, bool command_fresh, const BoardState& board,
+              const std::array<double, 2>& hip_yaw, BalanceReference* ref, RideDebug* debug);
 
  private:
-  double Offset(const board_state_t& board, double dt, bool active);
+  double Offset(const BoardState& board, double dt, bool active);
   // Heading and lateral errors in the frame of the operator's path (the X-Y loop generalised), and the curvature
   // ahead as the steering's feedforward.
   void PathErrors(double* heading_error, double* rate_error, double* lateral_term, double* curvature_ff);
@@ -56,10 +58,10 @@ class RidePlanner {
   Gait ShapeGait(double a, double c, double speed, double w) const;
   double NoSlipAmplitude(double speed) const;
   double Frequency(double speed) const;
-  void AverageOverCycle(const board_state_t& board, double dt);
+  void AverageOverCycle(const BoardState& board, double dt);
 
   RideSettings s_;
-  operator_command_t cmd_{};
+  RideCommand cmd_{};
   bool have_cmd_ = false;
   int64_t last_utime_ = -1;
   double phase_ = 0, amplitude_ = 0, offset_ = 0, speed_integral_ = 0;

@@ -4,8 +4,7 @@
 
 #include <cstdint>
 
-#include <csb/robot_state_t.hpp>
-
+#include "csb/controller/balance_state.h"
 #include "csb/controller/controller_config.h"
 
 namespace csb::controller {
@@ -18,7 +17,7 @@ class SafetyMonitor {
  public:
   explicit SafetyMonitor(const SafetySettings& settings) : settings_(settings) {}
   // The verdict for acting on `state`, received at wall time now_us (the last state's receipt is remembered).
-  SafetyVerdict CheckState(const robot_state_t& state, int64_t now_us);
+  SafetyVerdict CheckState(const BalanceState& state, int64_t now_us);
   // The verdict when no new state came: stale once stale_state_ms passed since the last one.
   SafetyVerdict CheckIdle(int64_t now_us) const;
   bool tilt_tripped() const { return tilt_tripped_; }
@@ -30,8 +29,8 @@ class SafetyMonitor {
   bool tilt_tripped_ = false;
 };
 
-// True when every number in the state is finite.
-bool StateIsFinite(const robot_state_t& s);
+// True when every number of the robot's pose and velocity (q, v) is finite.
+bool StateIsFinite(const BalanceState& s);
 
 // Pelvis tilt from vertical, rad, from the quaternion (w, x, y, z).
 double PelvisTilt(const double* quaternion);
