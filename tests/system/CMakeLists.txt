@@ -86,7 +86,7 @@ if(TARGET csb_controller AND TARGET csb_sim_bridge)
     add_executable(${target} ${target}.cc)
     target_compile_definitions(${target} PRIVATE CSB_MODEL_DIR="${CSB_MODEL_DIR}"
       CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/controller/config/controller.yaml")
-    target_link_libraries(${target} PRIVATE csb_controller csb_sim_bridge)
+    target_link_libraries(${target} PRIVATE csb_controller csb_sim_bridge csb_estimator_lcm)
   endforeach()
   if(NOT CSB_SANITIZE)
     target_include_directories(test_controller_no_allocation PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
