@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <csb/cassie_joints.h>
+#include <csb/geometry.h>
 
 #include "json_value.h"
 
@@ -30,8 +31,6 @@ double Clearance(double bx, double by, double theta, const Obstacle& o) {
   const double ey = std::max(0.0, std::fabs(across) - kBoardHalfWidth);
   return std::hypot(ex, ey) - o.radius;
 }
-
-double Wrap(double a) { return std::remainder(a, 2 * M_PI); }
 
 std::optional<double> Rms(double sum_sq, int n) {
   if (n <= 0) return std::nullopt;
@@ -136,7 +135,7 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
   }
   if ((spec_.heading_law == HeadingLaw::kRamp && time > spec_.turn_start_s) ||
       spec_.heading_law == HeadingLaw::kSine) {
-    const double e = Wrap(theta - heading_d);
+    const double e = WrapAngle(theta - heading_d);
     heading_sq_ += e * e, ++n_heading_;
   }
   if (spec_.path_kind == PathKind::kPaperLobes || spec_.name == "velocity")
@@ -156,7 +155,7 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
 
 void MetricsAccumulator::SampleEstimates(const ground_truth_t& t, double speed) {
   if (have_est_) {
-    const double eh = Wrap(board_est_.theta - t.board_planar[2]), es = board_est_.speed - speed;
+    const double eh = WrapAngle(board_est_.theta - t.board_planar[2]), es = board_est_.speed - speed;
     est_heading_sq_ += eh * eh, est_speed_sq_ += es * es, ++n_est_;
     m_.estimator_position_drift = std::hypot(board_est_.x - t.board_planar[0], board_est_.y - t.board_planar[1]);
   }
