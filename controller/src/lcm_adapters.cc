@@ -3,30 +3,23 @@
 namespace csb::controller {
 
 void FromMessage(const robot_state_t& msg, BalanceState* out) {
+  using namespace cassie_model;
   for (int i = 0; i < 3; ++i) {
-    out->q[i] = msg.pelvis_position[i];
-    out->v[i] = msg.pelvis_velocity[i];
-    out->v[3 + i] = msg.pelvis_angular_velocity[i];
+    out->q[kPelvisPositionQ + i] = msg.pelvis_position[i];
+    out->v[kPelvisLinearVelocityV + i] = msg.pelvis_velocity[i];
+    out->v[kPelvisAngularVelocityV + i] = msg.pelvis_angular_velocity[i];
   }
-  for (int i = 0; i < 4; ++i) out->q[3 + i] = msg.pelvis_orientation[i];
+  for (int i = 0; i < 4; ++i) out->q[kPelvisQuaternionQ + i] = msg.pelvis_orientation[i];
   for (int j = 0; j < kNumLegJoints; ++j) {
-    out->q[7 + j] = msg.joint_position[j];
-    out->v[6 + j] = msg.joint_velocity[j];
+    out->q[JointQ(static_cast<Joint>(j))] = msg.joint_position[j];
+    out->v[JointV(static_cast<Joint>(j))] = msg.joint_velocity[j];
   }
 }
 
 void FromMessage(const board_state_t& msg, BoardState* out) {
-  out->x = msg.x;
-  out->y = msg.y;
-  out->theta = msg.theta;
-  out->psi = msg.psi;
-  out->phi_b = msg.phi_b;
-  out->phi_f = msg.phi_f;
-  out->xd = msg.xd;
-  out->yd = msg.yd;
-  out->thetad = msg.thetad;
-  out->psid = msg.psid;
-  out->speed = msg.speed;
+  // In BoardState's order: position, heading, rotor and pads, their rates, speed.
+  *out = BoardState{msg.x,  msg.y,  msg.theta,  msg.psi,  msg.phi_b, msg.phi_f,
+                    msg.xd, msg.yd, msg.thetad, msg.psid, msg.speed};
 }
 
 void FromMessage(const operator_command_t& msg, RideCommand* out) {
