@@ -19,6 +19,7 @@
 
 #include "csb/controller/balance_controller.h"
 #include "csb/controller/controller_config.h"
+#include "csb/controller/lcm_adapters.h"
 #include "csb/controller/operator_command_gate.h"
 #include "csb/controller/ride_planner.h"
 #include "csb/controller/safety_monitor.h"
@@ -81,6 +82,8 @@ class ControllerNode {
   bool have_pending_operator_ = false;
   bool operator_expired_ = false;
   BalanceState state_;
+  BoardState board_;
+  RideCommand ride_command_;
   BalanceReference ref_;
   BalanceOutput out_;
   motor_command_t command_{};
