@@ -80,16 +80,6 @@ if(TARGET scenario)
   add_dependencies(test_mission_live mission sim_bridge estimator controller)
   add_test(NAME system.mission.RidesTheSpecThenStandsOnCtrlC COMMAND ${CSB_NETNS} $<TARGET_FILE:test_mission_live>)
   set_tests_properties(system.mission.RidesTheSpecThenStandsOnCtrlC PROPERTIES TIMEOUT 120)
-  # The figure-eight's cross-track target (RMS < 0.15 m, ground truth) is not met: 0.273 m RMS, 0.647 m worst, upright,
-  # the end reached at 46 s. The binding limit is the estimator's board heading, not the follower: the estimate
-  # drifts from the truth by 0.25 rad over the ride (0.0085 rad/s on the left circle, 0.004 rad/s on the right one,
-  # the same without sensor noise: a model error, not noise), so the dead-reckoned position is up to 0.9 m off and
-  # the board follows the path where the estimate puts it (0.08 m RMS in the estimated frame). With the state from
-  # ground truth (--from-truth) the same follower rides it at 0.022 m RMS, 0.046 m worst; with the board filter's
-  # gyro bias pinned (it absorbs the wheel and pad model's excess turn of about 3 %) at 0.060 m RMS (docs/paths.md).
-  # Kept at its target and not run; by hand:
-  # tests/run_in_netns.sh build/tests/system/test_paths --gtest_filter=Paths.FigureEightOfTwo3mCircles
-  set_tests_properties(system.paths.FigureEightOfTwo3mCircles PROPERTIES DISABLED TRUE)
 endif()
 
 if(TARGET csb_controller AND TARGET csb_sim_bridge)
