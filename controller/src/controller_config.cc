@@ -49,6 +49,11 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   c.safety.stale_state_ms = r.AtLeast("safety.stale_state_ms", 0.5);
   c.safety.max_tilt_rad = r.AtLeast("safety.max_tilt_rad", 0.01);
   c.safety.damping_gain = r.AtLeast("safety.damping_gain", 0);
+  c.delay_compensation.enabled = r.Bool("delay_compensation.enabled");
+  c.delay_compensation.actuation_delay_ms = r.AtLeast("delay_compensation.actuation_delay_ms", 0);
+  c.delay_compensation.transport_delay_ms = r.AtLeast("delay_compensation.transport_delay_ms", 0);
+  if (c.delay_compensation.actuation_delay_ms + c.delay_compensation.transport_delay_ms > 50)
+    r.Fail("delay_compensation", "delays above 50 ms in all: a prediction that far is no help to a balance loop");
   c.qp.max_iterations = r.Integer("qp.max_iterations", 1, kMaxQpIterations);
   RideSettings& ride = c.ride;
   ride.frequency = r.AtLeast("ride.frequency", 0.1);

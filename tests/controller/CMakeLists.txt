@@ -23,6 +23,7 @@ set(controller_config_defines CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/control
 # loop (controller.node.*, in a private network namespace).
 csb_add_gtest(test_controller
   SOURCES test_controller_config.cc test_safety_monitor.cc test_operator_command_gate.cc test_sample_pairing.cc
+          test_state_predictor.cc test_lcm_adapters.cc
   LIBS csb_controller yaml-cpp DEFINES ${controller_config_defines} CSB_MODEL_DIR="${CSB_MODEL_DIR}"
   PREFIX controller.)
 

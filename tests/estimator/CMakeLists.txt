@@ -1,9 +1,11 @@
 # Tests of the estimator (ctest names estimator.*) and its benchmark (bench_estimator, not run by ctest).
 csb_add_gtest(test_estimator
-  SOURCES test_board_estimator.cc test_pelvis_ekf.cc test_state_estimator.cc test_health_monitor.cc
-          test_estimator_config.cc test_lcm_adapters.cc test_input_check.cc test_frozen_imu_detector.cc
+  SOURCES test_board_estimator.cc test_board_estimator_mujoco.cc test_pelvis_ekf.cc test_state_estimator.cc
+          test_health_monitor.cc test_estimator_config.cc test_lcm_adapters.cc test_input_check.cc
+          test_frozen_imu_detector.cc
   LIBS csb_estimator csb_estimator_lcm csb_mujoco
   DEFINES CSB_ESTIMATOR_CONFIG_PATH="${CSB_ESTIMATOR_CONFIG}" CSB_SNAKEBOARD_XML="${CSB_MODEL_DIR}/scene_board.xml"
+          CSB_RIDING_SCENE_XML="${CSB_MODEL_DIR}/scene_flat.xml"
   PREFIX estimator.)
 
 # The --from-truth relay over LCM, in a private network namespace.

@@ -9,7 +9,7 @@ csb_add_gtest(test_robot_emulator
 find_program(CSB_IP_BINARY ip PATHS /usr/sbin /sbin REQUIRED)
 find_program(CSB_CHRT_BINARY chrt REQUIRED)
 # Not under CSB_NETNS: the test makes its own two namespaces. The stand case takes about 30 s of wall time (20 s of
-# standing); the ride about 40 s (start-up, 30 s of riding, 3 s of standing after the radio's switch).
+# standing); the ride about 46 s (start-up, 30 s of riding, 9 s of standing, braked to rest, after the radio's switch).
 csb_add_gtest(test_two_host_hil SOURCES test_two_host_hil.cc hil_network.cc status_listener.cc trace_csv.cc
   LIBS csb_process csb_common csb_lcmtypes lcm::lcm yaml-cpp
   DEFINES ROBOT_EMULATOR="$<TARGET_FILE:robot_emulator>" HW_BRIDGE="$<TARGET_FILE:hw_bridge>"

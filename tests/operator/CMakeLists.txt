@@ -13,3 +13,19 @@ csb_add_gtest(test_teleop_tmux SOURCES test_teleop_tmux.cc LIBS csb_common csb_l
 
 # The launcher's plan and heartbeat watch.
 csb_add_gtest(test_launch_plan SOURCES test_launch_plan.cc LIBS csb_launch_lib PREFIX operator.)
+
+# The first ride, end to end: tools/launch sim, the teleop in tmux, Ctrl-C. About 30 s of wall time at the 2 kHz
+# wall clock, under SCHED_FIFO where allowed (as the stack runs on the robot's computer), alone.
+csb_add_gtest(test_launch_sim_ride SOURCES test_launch_sim_ride.cc
+  LIBS csb_process csb_common csb_lcmtypes lcm::lcm Threads::Threads
+  DEFINES TELEOP_BINARY="$<TARGET_FILE:teleop>" LAUNCH_SCRIPT="${PROJECT_SOURCE_DIR}/tools/launch"
+          CSB_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  DEPENDS teleop csb_launch sim_bridge controller estimator NETNS RUNNER ${PROJECT_SOURCE_DIR}/tests/run_realtime.sh
+  NAME operator.LaunchSimRide.TeleopKeysRideTheBoardThenCtrlCStopsTheStackInReverseOrderFromDamping
+  PROPERTIES TIMEOUT 150 RUN_SERIAL TRUE LABELS wallclock SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# cmake --install into build/test-install: every binary and config of the user PC, and the installed launcher
+# resolving all of them inside the prefix.
+add_test(NAME operator.InstallHasTheUserPcsFilesAndTheInstalledLaunchUsesThem
+         COMMAND ${CSB_NETNS} ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(operator.InstallHasTheUserPcsFilesAndTheInstalledLaunchUsesThem PROPERTIES TIMEOUT 60)

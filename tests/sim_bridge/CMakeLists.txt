@@ -21,6 +21,9 @@ csb_add_gtest(test_sim_bridge_viewer SOURCES test_sim_bridge_viewer.cc LIBS csb_
   NETNS RUNNER ${CSB_XVFB_RUN} -a -s "-screen 0 1280x800x24 -nolisten tcp"
   NAME sim_bridge.viewer.ScreenshotShowsCassieStandingOnTheBoard PROPERTIES TIMEOUT 120)
 
+csb_add_gtest(test_start_pose SOURCES test_start_pose.cc LIBS csb_sim_bridge
+              DEFINES CSB_MODEL_DIR="${CSB_MODEL_DIR}" PREFIX sim_bridge.)
+
 add_executable(bench_sim_bridge bench_sim_bridge.cc)
 target_compile_definitions(bench_sim_bridge PRIVATE CSB_SIM_BRIDGE="$<TARGET_FILE:sim_bridge>"
                            CSB_MODEL_DIR="${CSB_MODEL_DIR}")

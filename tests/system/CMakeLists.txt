@@ -46,24 +46,26 @@ set_tests_properties(system.envelope.ReachesAndHoldsOneMetrePerSecondFromRest
 csb_add_gtest(test_paths SOURCES test_paths.cc LIBS csb_process yaml-cpp
   DEFINES CSB_SCENARIO="$<TARGET_FILE:scenario>" CSB_SPEC_DIR="${CMAKE_SOURCE_DIR}/tools/scenario/specs"
   DEPENDS scenario NETNS PREFIX system.paths. FILTER_PREFIX Paths. PROPERTIES TIMEOUT 900
-  CASES FigureEightOfTwo3mCircles WaypointPathAlongWorldX InfeasibleSpecIsRefusedWithTheReason
-        BadSpecFileIsRefusedWithFileKeyAndReason)
+  CASES FigureEightOfTwo3mCircles WaypointPathAlongWorldX StartPoseAwayFromTheOriginAlongAnotherHeading
+        InfeasibleSpecIsRefusedWithTheReason BadSpecFileIsRefusedWithFileKeyAndReason)
 csb_add_gtest_cases(test_paths NETNS PREFIX system.paths.RandomObstacleField.
   FILTER_PREFIX Seeds/RandomObstacleField.PassedWithClearanceToTheGoal/ CASES 0 1 2 PROPERTIES TIMEOUT 900)
-# The figure-eight's cross-track target (RMS < 0.15 m) is not met yet: measured 0.279 m RMS, 0.634 m worst, upright,
-# the end reached at 46.8 s. The follower steers on the position averaged over one gait period, half a period late,
-# which leaves a steady offset on the circles. Kept at its target and not run; by hand:
-# tests/run_in_netns.sh build/tests/system/test_paths --gtest_filter=Paths.FigureEightOfTwo3mCircles
-set_tests_properties(system.paths.FigureEightOfTwo3mCircles PROPERTIES DISABLED TRUE)
+# tools/mission against a stack started by hand (sim_bridge lockstep, estimator, controller): rides, then Ctrl-C.
+csb_add_gtest(test_mission_live SOURCES test_mission_live.cc LIBS csb_process csb_common csb_lcmtypes lcm::lcm
+  DEFINES CSB_MISSION="$<TARGET_FILE:mission>" CSB_SIM_BRIDGE="$<TARGET_FILE:sim_bridge>"
+          CSB_ESTIMATOR="$<TARGET_FILE:estimator>" CSB_CONTROLLER="$<TARGET_FILE:controller>"
+          CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/controller/config/controller.yaml"
+  DEPENDS mission sim_bridge estimator controller
+  NETNS NAME system.mission.RidesTheSpecThenStandsOnCtrlC PROPERTIES TIMEOUT 120)
 
 set(controller_tick_defines CSB_MODEL_DIR="${CSB_MODEL_DIR}"
     CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/controller/config/controller.yaml")
 add_executable(bench_controller_tick bench_controller_tick.cc)
 target_compile_definitions(bench_controller_tick PRIVATE ${controller_tick_defines})
-target_link_libraries(bench_controller_tick PRIVATE csb_controller csb_sim_bridge)
+target_link_libraries(bench_controller_tick PRIVATE csb_controller csb_sim_bridge csb_estimator_lcm)
 # The no-allocation check replaces the global allocator: not in sanitizer builds, which own it.
 if(NOT CSB_SANITIZE)
   csb_add_gtest(test_controller_no_allocation SOURCES test_controller_no_allocation.cc
-    LIBS csb_controller csb_sim_bridge INCLUDES ${CMAKE_SOURCE_DIR}/tests/support DEFINES ${controller_tick_defines}
+    LIBS csb_controller csb_sim_bridge csb_estimator_lcm INCLUDES ${CMAKE_SOURCE_DIR}/tests/support DEFINES ${controller_tick_defines}
     PREFIX system.)
 endif()

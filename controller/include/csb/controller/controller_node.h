@@ -19,10 +19,12 @@
 
 #include "csb/controller/balance_controller.h"
 #include "csb/controller/controller_config.h"
+#include "csb/controller/lcm_adapters.h"
 #include "csb/controller/operator_command_gate.h"
 #include "csb/controller/ride_planner.h"
 #include "csb/controller/safety_monitor.h"
 #include "csb/controller/sample_pairing.h"
+#include "csb/controller/state_predictor.h"
 
 namespace csb::controller {
 
@@ -74,11 +76,14 @@ class ControllerNode {
   int8_t mode_;
   NodeTiming timing_;
   SamplePairing pairing_;
+  StatePredictor predictor_;  // the state carried over the delay before the solve
   int64_t last_stale_damping_us_ = -1;
   operator_command_t pending_operator_{};  // arrived before the first state
   bool have_pending_operator_ = false;
   bool operator_expired_ = false;
   BalanceState state_;
+  BoardState board_;
+  RideCommand ride_command_;
   BalanceReference ref_;
   BalanceOutput out_;
   motor_command_t command_{};
