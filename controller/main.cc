@@ -6,8 +6,10 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/parse_flags.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
+#include <csb/stop_signal.h>
 #include <csb/operator_command_t.hpp>
 
 #include "csb/controller/controller_config.h"
@@ -30,7 +32,7 @@ int main(int argc, char** argv) {
   std::string snakeboard_params;
   app.add_option("--snakeboard-params", snakeboard_params,
                  "fitted simplified-model parameters (tools/identify); the steering geometry l is used");
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
 
   csb::controller::ControllerConfig config;
   try {
@@ -55,7 +57,7 @@ int main(int argc, char** argv) {
   csb::RequireGood(lcm, url);
   try {
     csb::controller::ControllerNode node(&lcm, config, initial, state_prefix);
-    return node.Run(duration);
+    return node.Run(duration, csb::InstallStopSignals());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "controller: %s\n", e.what());
     return 2;

@@ -9,21 +9,16 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/parse_flags.h>
 #include <csb/cassie_model/cassie_model.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
+#include <csb/stop_signal.h>
 
 #include "csb/estimator/cassie_leg_kinematics.h"
 #include "csb/estimator/estimator_config.h"
 #include "csb/estimator/estimator_loop.h"
 #include "csb/estimator/truth_relay_loop.h"
-
-namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-void RequestStop(int) { g_stop = 1; }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"estimator: Cassie and snakeboard state from raw sensors"};
@@ -44,7 +39,7 @@ int main(int argc, char** argv) {
                  "config's start.board_pose")
       ->delimiter(',')
       ->expected(3);
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   for (double v : initial_pose) {
     if (!(std::fabs(v) <= 1e4)) {
       std::fprintf(stderr, "estimator: --initial-pose: each of X,Y,HEADING must be finite, within +-1e4\n");
@@ -52,14 +47,13 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::signal(SIGINT, RequestStop);
-  std::signal(SIGTERM, RequestStop);
+  volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
   lcm::LCM lcm(url);
   csb::RequireGood(lcm, url);
 
   if (from_truth) {
     csb::estimator::TruthRelayLoop relay(&lcm);
-    return relay.Run(&g_stop, 2.0);
+    return relay.Run(stop, 2.0);
   }
   try {
     csb::estimator::EstimatorConfig config = csb::estimator::LoadEstimatorConfig(config_path);
@@ -69,7 +63,7 @@ int main(int argc, char** argv) {
                  csb::estimator::DescribeConfig(config).c_str());
     const csb::estimator::CassieLegKinematics kinematics(model);
     csb::estimator::EstimatorLoop loop(&lcm, config, kinematics, input_prefix);
-    return loop.Run(&g_stop);
+    return loop.Run(stop);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "estimator: %s\n", e.what());
     return 2;

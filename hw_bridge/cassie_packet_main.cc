@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csb/parse_flags.h>
 #include "csb/hw_bridge/packet_json.h"
 
 namespace {
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
   CLI::App* encode = app.add_subcommand("encode", "JSON -> binary datagram");
   encode->add_option("input", input, "JSON file")->required()->check(CLI::ExistingFile);
   encode->add_option("-o,--output", output, "datagram file")->required();
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
 
   std::string contents;
   if (!ReadFile(input, &contents)) {

@@ -16,18 +16,18 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/parse_flags.h>
 #include "csb/channels.h"
 #include "csb/hw_bridge/can_transport.h"
 #include "csb/hw_bridge/hw_bridge.h"
 #include "csb/hw_bridge/supervisor_config.h"
 #include "csb/hw_bridge/udp_transport.h"
+#include "csb/stop_signal.h"
 
 namespace {
 constexpr int kExitBadConfig = 2;
 constexpr int kExitTransport = 3;
 
-volatile std::sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
 
 // The board node's frames from a unix SOCK_SEQPACKET socket, one can_frame per record (robot_emulator, where the
 // kernel has no CAN). Returns the descriptor, or -1 with the reason in *error.
@@ -66,14 +66,7 @@ int main(int argc, char** argv) {
       ->excludes(socket_flag);
   app.add_option("--config", config_path, "supervisor YAML")->capture_default_str();
   app.add_option("--lcm-url", lcm_url, "LCM URL")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadConfig;
-  }
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   if (can_interface.empty() && can_socket.empty() && !no_board) {
     std::cerr << "hw_bridge: no board: give --can-interface IFACE (the board's CAN bus, e.g. can0), or --no-board "
                  "to run without the board's sensors\n";
@@ -119,8 +112,7 @@ int main(int argc, char** argv) {
             << DescribeSupervisorConfig(*config) << std::flush;
 
   prctl(PR_SET_TIMERSLACK, 1UL);  // wake-ups within ~1 us of the 0.5 ms period, not the default 50 us
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
   HwBridge bridge(&lcm, std::move(udp), std::move(can), *config, HwBridgeTiming{});
-  return bridge.Run(&g_stop);
+  return bridge.Run(stop);
 }

@@ -10,8 +10,10 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/parse_flags.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
+#include <csb/stop_signal.h>
 
 #include "csb/cassie_board_sim/cassie_board_sim.h"
 #include "scene_builder.h"
@@ -87,11 +89,7 @@ int main(int argc, char** argv) {
   std::string obstacles, scene_out;
   app.add_option("--obstacles", obstacles, "spheres on the ground added to the scene: X,Y,R;X,Y,R;... (m)");
   app.add_option("--write-scene", scene_out, "where the scene with the obstacles is written (default: in /tmp)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // --help is 0; every bad flag or missing file is a configuration error
-  }
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   if (realtime) options.lockstep = false;
   if (!push.empty()) {
     options.push.start_s = push[0];
@@ -142,6 +140,7 @@ int main(int argc, char** argv) {
   lcm::LCM lcm(url);
   csb::RequireGood(lcm, url);
   csb::SimLoop loop(&lcm, std::move(sim), options);
-  if (!live_viewer) return loop.Run();
-  return live_viewer->RunAlongside([&loop] { return loop.Run(); });
+  volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
+  if (!live_viewer) return loop.Run(stop);
+  return live_viewer->RunAlongside([&loop, stop] { return loop.Run(stop); });
 }

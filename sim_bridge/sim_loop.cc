@@ -9,6 +9,7 @@
 #include <csb/channels.h>
 #include <csb/lcm_util/finite.h>
 #include <csb/lcm_util/lcm_handle.h>
+#include <csb/stop_signal.h>
 
 namespace csb {
 
@@ -138,7 +139,8 @@ void SimLoop::PublishStatus(bool force) {
   status_.MaybePublish(now, kPeriodUs, true);
 }
 
-int SimLoop::Run() {
+int SimLoop::Run(const volatile std::sig_atomic_t* stop) {
+  stop_ = stop;
   int rc = options_.lockstep ? RunLockstep() : RunRealtime();
   PublishStatus(true);
   if (!options_.latency_histogram_path.empty() && !latency_.WriteCsv(options_.latency_histogram_path)) {
@@ -162,7 +164,7 @@ int SimLoop::RunLockstep() {
   int64_t last_progress_us = MonotonicMicros();
   int64_t last_send_us = last_progress_us;
   PublishSample();
-  while (sim_->step_count() < total_steps) {
+  while (sim_->step_count() < total_steps && !StopRequested(stop_)) {
     // A bounded batch: a stream of commands for other samples (a controller damping on a stale state) must not
     // keep the loop from resending the sample nobody answered, nor from giving up.
     if (HandleAvailable(lcm_, 5, 64) < 0) {
@@ -195,7 +197,7 @@ int SimLoop::RunRealtime() {
   timespec next;
   clock_gettime(CLOCK_MONOTONIC, &next);
   PublishSample();
-  while (sim_->step_count() < total_steps) {
+  while (sim_->step_count() < total_steps && !StopRequested(stop_)) {
     next.tv_nsec += period_ns;
     while (next.tv_nsec >= 1000000000) next.tv_nsec -= 1000000000, ++next.tv_sec;
     if (HandleAvailable(lcm_, 0) < 0) return 3;
@@ -233,7 +235,7 @@ int SimLoop::SleepHandlingMessages(const timespec& until) {
     const int ready = ppoll(&lcm_fd, 1, &timeout, nullptr);
     if (ready == 0) return 0;
     if (ready > 0 && (lcm_fd.revents & POLLIN) && lcm_->handleTimeout(0) < 0) return -1;
-    // ready < 0: a signal; the loop takes the remaining time again
+    if (StopRequested(stop_)) return 0;  // ready < 0: a signal; unless it asks to stop, wait out the period
   }
 }
 

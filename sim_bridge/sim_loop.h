@@ -2,6 +2,8 @@
 // the robot's behaviour: the last command is held, torques go to zero 10 ms after it).
 #pragma once
 
+#include <csignal>
+
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -49,8 +51,8 @@ inline constexpr int kRobotSamplesPerBoardSample = 2;
 class SimLoop {
  public:
   SimLoop(lcm::LCM* lcm, std::unique_ptr<CassieBoardSim> sim, const SimLoopOptions& options);
-  // Returns the process exit code: 0 on a completed run.
-  int Run();
+  // Returns the process exit code: 0 on a completed run, or one stopped early by *stop (a signal).
+  int Run(const volatile std::sig_atomic_t* stop = nullptr);
 
  private:
   void OnCommand(const lcm::ReceiveBuffer*, const std::string&, const motor_command_t* msg);
@@ -68,6 +70,7 @@ class SimLoop {
   void NoteAnswered(int64_t seq, int64_t wall_us);
 
   lcm::LCM* lcm_;
+  const volatile std::sig_atomic_t* stop_ = nullptr;  // set by Run: the process's stop flag (a signal)
   std::unique_ptr<CassieBoardSim> sim_;
   SimLoopOptions options_;
   SensorModel sensors_;

@@ -6,6 +6,7 @@
 #include <csb/channels.h>
 #include <csb/lcm_util/finite.h>
 #include <csb/lcm_util/lcm_handle.h>
+#include <csb/stop_signal.h>
 
 namespace csb::controller {
 namespace {
@@ -209,9 +210,9 @@ void ControllerNode::Tick(const robot_state_t& measured, const board_state_t* bo
   debug_pub_.Publish(debug_);
 }
 
-int ControllerNode::Run(double duration_s) {
+int ControllerNode::Run(double duration_s, const volatile std::sig_atomic_t* stop) {
   const int64_t start = MonotonicMicros();
-  while (duration_s <= 0 || MonotonicMicros() - start < duration_s * 1e6) {
+  while ((duration_s <= 0 || MonotonicMicros() - start < duration_s * 1e6) && !StopRequested(stop)) {
     // Short waits while a robot state waits for its board state or damping is due; otherwise 1 ms.
     const int64_t wait_us = pairing_.waiting() ? timing_.board_wait_us / 4 + 1
                             : last_stale_damping_us_ >= 0 ? timing_.stale_damping_period_us

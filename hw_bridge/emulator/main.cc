@@ -12,13 +12,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csb/parse_flags.h>
 #include "csb/cassie_board_sim/cassie_board_sim.h"
 #include "csb/robot_emulator/robot_emulator.h"
+#include "csb/stop_signal.h"
 #include "sim_config.h"
 
 namespace {
-volatile std::sig_atomic_t g_stop = 0, g_safe_torque_off = 0, g_release = 0;
-void OnStop(int) { g_stop = 1; }
+volatile std::sig_atomic_t g_safe_torque_off = 0, g_release = 0;
 void OnSafeTorqueOff(int) { g_safe_torque_off = 1; }
 void OnRelease(int) { g_release = 1; }
 
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   app.add_option("--summary", summary_path, "write the run's JSON summary here at exit");
   app.add_option("--trace", trace_path, "write a per-cycle CSV trace here at exit");
   app.add_option("--trace-max-s", trace_max_s, "seconds of trace kept in memory")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
 
   try {
     options.noise = csb::LoadSensorNoiseConfig(sensor_config);
@@ -90,12 +91,11 @@ int main(int argc, char** argv) {
                board_socket.empty() ? (can_interface.empty() ? "none" : can_interface.c_str()) : board_socket.c_str(),
                options.hold_s, options.noise.torque_delay_steps);
   prctl(PR_SET_TIMERSLACK, 1UL);  // wake-ups within ~1 us of the 0.5 ms period
-  std::signal(SIGINT, OnStop);
-  std::signal(SIGTERM, OnStop);
+  volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
   std::signal(SIGUSR1, OnSafeTorqueOff);
   std::signal(SIGUSR2, OnRelease);
   RobotEmulator emulator(std::move(sim), std::move(transport), std::move(board), options);
-  const int rc = emulator.Run(EmulatorControls{&g_stop, &g_safe_torque_off, &g_release});
+  const int rc = emulator.Run(EmulatorControls{stop, &g_safe_torque_off, &g_release});
 
   const std::string summary = emulator.SummaryJson();
   std::fprintf(stderr, "robot_emulator: summary\n%s", summary.c_str());

@@ -9,17 +9,12 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/parse_flags.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
+#include <csb/stop_signal.h>
 
 #include "fault_proxy.h"
-
-namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-void RequestStop(int) { g_stop = 1; }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   namespace ch = csb::channel;
@@ -49,16 +44,15 @@ int main(int argc, char** argv) {
                "count --delay-ms and --jitter-ms in message time and answer every sample as the robot behind the "
                "delayed link sees it (for sim_bridge --lockstep: repeatable whatever the machine's load)");
   app.add_option("--summary", summary, "write the counters as JSON here at exit");
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   if (blackout.size() == 2) o.plan.blackout_start_s = blackout[0], o.plan.blackout_duration_s = blackout[1];
   if (bias.size() == 3) o.plan.gyro_bias = {bias[0], bias[1], bias[2]};
 
-  std::signal(SIGINT, RequestStop);
-  std::signal(SIGTERM, RequestStop);
+  volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
   lcm::LCM lcm(url);
   csb::RequireGood(lcm, url);
   csb::fault_proxy::FaultProxy proxy(&lcm, o);
-  const int rc = proxy.Run(&g_stop);
+  const int rc = proxy.Run(stop);
   const std::string json = proxy.SummaryJson();
   std::fputs(json.c_str(), stdout);
   if (!summary.empty()) std::ofstream(summary) << json;

@@ -6,6 +6,8 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <csb/parse_flags.h>
+
 
 #include "board_trajectory.h"
 #include "identify_report.h"
@@ -34,11 +36,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--threads", o.threads, "Ceres threads")->check(CLI::PositiveNumber);
   app.add_flag("--quiet", quiet, "no progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   // Refused before the fit, not after minutes of it.
   const size_t slash = out_path.find_last_of('/');
   const std::string out_dir = slash == std::string::npos ? "." : out_path.substr(0, slash + 1);

@@ -13,14 +13,14 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/parse_flags.h>
 #include "csb/channels.h"
+#include "csb/stop_signal.h"
 #include "launch_plan.h"
 #include "stack_launcher.h"
 
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
 
 std::string SelfDir() {
   char path[4096];
@@ -97,14 +97,7 @@ int main(int argc, char** argv) {
   auto* lockstep = app.add_flag("--lockstep", o.lockstep,
                                 "sim: one step per controller command instead of the 2 kHz wall clock (slower than "
                                 "real time where the machine cannot keep up, but never a late command)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   if (o.setup == "robot" && (scene->count() > 0 || viewer->count() > 0 || lockstep->count() > 0)) {
     std::fprintf(stderr, "launch: --scene, --viewer and --lockstep are for the sim setup\n");
     return 2;
@@ -145,8 +138,7 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr, "launch: %s setup from %s, logs in %s\n", o.setup.c_str(),
                layout.bin_dir.empty() ? "the build tree" : layout.bin_dir.c_str(), o.run_dir.c_str());
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
   csb::launch::StackLauncher launcher(&lcm, *plan, o.run_dir);
-  return launcher.Run(&g_stop);
+  return launcher.Run(stop);
 }

@@ -13,18 +13,15 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/parse_flags.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/checked_subscription.h>
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/monotonic_clock.h>
+#include <csb/stop_signal.h>
 
 #include "mission_player.h"
 #include "scenario_spec_file.h"
-
-namespace {
-volatile sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"mission: a scenario spec's operator commands against the running stack"};
@@ -34,7 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-url", url, "LCM URL");
   app.add_option("--give-up", give_up_s, "stand and exit 4 after this long without a board state (s)")
       ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
 
   csb::scenario::ScenarioSpec spec;
   try {
@@ -49,8 +46,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mission: cannot open LCM at %s\n", url.c_str());
     return 3;
   }
-  signal(SIGINT, OnSignal);
-  signal(SIGTERM, OnSignal);
+  volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
 
   csb::scenario::MissionPlayer player(spec, -1);
   int64_t last_board_us = csb::MonotonicMicros();
@@ -75,7 +71,7 @@ int main(int argc, char** argv) {
       player.Stop("LCM failed");
       rc = 3;
     }
-    if (g_stop) player.Stop("stopped by the operator");
+    if (csb::StopRequested(stop)) player.Stop("stopped by the operator");
     if ((csb::MonotonicMicros() - last_board_us) * 1e-6 > give_up_s) {
       player.Stop("no board state for " + std::to_string(give_up_s) + " s");
       rc = 4;

@@ -7,13 +7,10 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/parse_flags.h>
 #include "csb/channels.h"
+#include "csb/stop_signal.h"
 #include "operator_node.h"
-
-namespace {
-volatile std::sig_atomic_t g_stop = 0;
-void OnSignal(int) { g_stop = 1; }
-}  // namespace
 
 int main(int argc, char** argv) {
   std::string config_path = CSB_OPERATOR_DEFAULT_CONFIG;
@@ -21,14 +18,7 @@ int main(int argc, char** argv) {
   CLI::App app{"operator: the robot's radio as operator commands (damping / stand / ride, speed, turn, lean)"};
   app.add_option("--config", config_path, "radio map YAML")->capture_default_str();
   app.add_option("--lcm-url", lcm_url, "LCM URL")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   csb::operator_radio::RadioMapConfig config;
   try {
     config = csb::operator_radio::LoadRadioMapConfig(config_path);
@@ -44,8 +34,7 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "operator: %s, %.0f Hz, channels mode %d speed %d turn %d lean %d knob %d\n",
                config_path.c_str(), config.rate_hz, config.channels.mode, config.channels.speed,
                config.channels.heading_rate, config.channels.lean, config.channels.speed_limit);
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
   csb::operator_radio::OperatorNode node(&lcm, config);
-  return node.Run(&g_stop);
+  return node.Run(stop);
 }

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/parse_flags.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/lcm_util/message_publisher.h>
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
   double idle_exit_s = 3.0;
   app.add_option("--lcm-url", url, "LCM URL");
   app.add_option("--idle-exit", idle_exit_s, "exit after this long without robot output (s)")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   lcm::LCM lcm(url);
   csb::RequireGood(lcm, url);
   PdHoldNode node(&lcm);

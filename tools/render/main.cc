@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <csb/parse_flags.h>
+
 
 #include "offscreen_renderer.h"
 #include "qpos_frames.h"
@@ -52,11 +54,7 @@ int main(int argc, char** argv) {
   app.add_option("--elevation", camera.elevation, "camera elevation [deg]");
   app.add_option("--ffmpeg", ffmpeg, "ffmpeg program");
   app.add_flag("--quiet", quiet, "no progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   if (width % 2 || height % 2) {
     std::fprintf(stderr, "render: --width and --height must be even (yuv420p)\n");
     return 2;

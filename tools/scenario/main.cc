@@ -7,6 +7,8 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <csb/parse_flags.h>
+
 
 #include "scenario.h"
 #include "scenario_runner.h"
@@ -65,11 +67,7 @@ int main(int argc, char** argv) {
   std::string faults;
   app.add_option("--fault-proxy", faults, "run tools/fault_proxy with these arguments (e.g. \"--drop 0.1\") "
                                           "between the processes");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : csb::scenario::kBadConfiguration;  // --help is not an error
-  }
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   if (app.count("--duration") && !(duration > 0 && std::isfinite(duration))) {
     std::fprintf(stderr, "scenario: --duration must be a number of seconds > 0 (got %s)\n",
                  app["--duration"]->as<std::string>().c_str());

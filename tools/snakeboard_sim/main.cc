@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csb/parse_flags.h>
+
 #include "csv_writer.h"
 #include "plot_runner.h"
 #include "sim_flags.h"
@@ -34,7 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("--plot", plot_path, "PNG of the path (runs the matplotlib script)");
   app.add_option("--python", python, "interpreter with matplotlib")->capture_default_str();
   app.add_option("--plot-script", plot_script, "plot script")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
 
   sb::SimulationConfig config;
   if (std::string error = sb::BuildSimulationConfig(flags, &config); !error.empty()) {

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/parse_flags.h>
 #include <csb/board_state_t.hpp>
 #include <csb/operator_command_t.hpp>
 #include <csb/process_status_t.hpp>
@@ -125,14 +126,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-speed", limits.max_speed, "m/s")->capture_default_str()->check(CLI::Range(0.0, 1.5));
   app.add_option("--speed-step", limits.speed_step, "m/s per key press")->capture_default_str()
       ->check(CLI::Range(0.01, 0.5));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
+  if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   lcm::LCM lcm(lcm_url);
   if (!lcm.good()) {
     std::fprintf(stderr, "teleop: cannot open LCM at '%s'\n", lcm_url.c_str());

@@ -26,7 +26,9 @@ int HandleAvailable(lcm::LCM* lcm, int timeout_ms, int max_messages) {
     if (max_messages >= 0 && handled >= max_messages) break;
     r = lcm->handleTimeout(0);
   }
-  return r < 0 ? -1 : handled;
+  // A signal interrupting the wait is no transport failure: the caller's loop looks at its stop flag.
+  if (r < 0) return errno == EINTR ? handled : -1;
+  return handled;
 }
 
 int HandleAvailableMicros(lcm::LCM* lcm, int64_t timeout_us) {

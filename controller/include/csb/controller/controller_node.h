@@ -3,6 +3,8 @@
 // binary runs against sim_bridge or hw_bridge.
 #pragma once
 
+#include <csignal>
+
 #include <memory>
 #include <string>
 
@@ -40,8 +42,9 @@ class ControllerNode {
   // between republishes them so); empty in normal use.
   ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, int8_t initial_mode,
                  const std::string& state_channel_prefix = "", const NodeTiming& timing = NodeTiming());
-  // Runs until `duration_s` of wall time passed (<= 0: forever) or LCM fails. Returns the exit code.
-  int Run(double duration_s);
+  // Runs until `duration_s` of wall time passed (<= 0: forever), *stop is set (a signal) or LCM fails. Returns
+  // the exit code: 0 when stopped or done, after a final status.
+  int Run(double duration_s, const volatile std::sig_atomic_t* stop = nullptr);
 
  private:
   void OnRobotState(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg);
