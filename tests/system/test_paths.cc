@@ -63,7 +63,7 @@ TEST(Paths, WaypointPathAlongWorldX) {
   const SpecRun r = RunSpec(std::string(CSB_SPEC_DIR) + "/waypoints_x.yaml", "waypoints_x");
   ASSERT_EQ(r.rc, 0) << r.log;
   // The first corner (45 degrees, radius 1.7 m) begins 0.3 m after the start, before the steering has settled:
-  // 0.16 m RMS measured (0.26 m worst), against 0.15 m on the figure-eight's steady circles.
+  // 0.063 m RMS measured (0.100 m worst; 0.16 m while the board's estimated heading drifted in turns).
   ExpectFollowedToTheEnd(r.metrics, 0.2);
   EXPECT_LT(r.metrics["path_cross_track_max"].as<double>(), 0.3);
   std::printf("waypoints along +x: cross-track RMS %.3f m, worst %.3f m, end (5, 2) reached at %.1f s\n",
