@@ -8,7 +8,7 @@
 
 #include <csb/geometry.h>
 
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 
 namespace csb {
 namespace {

@@ -15,7 +15,7 @@
 #include <csb/ground_truth_t.hpp>
 #include <csb/robot_state_t.hpp>
 
-#include "cassie_board_sim.h"
+#include "csb/cassie_board_sim/cassie_board_sim.h"
 
 namespace csb::testing {
 
