@@ -86,12 +86,9 @@ void WriteContactFiguresJson(const ContactFigures& f, const char* indent, bool m
   field("friction_exceed_time_s", f.friction_exceed_time_s);
   field("slip_events", f.slip_events);
   field("slip_time_s", f.slip_time_s);
-  o << indent << "\"slip_episodes\": [";
-  for (size_t i = 0; i < f.slip_episodes.size(); ++i) {
-    o << (i ? ", " : "");
-    WriteJson(o, f.slip_episodes[i]);
-  }
-  o << "],\n";
+  o << indent << "\"slip_episodes\": ";
+  WriteJson(o, f.slip_episodes);
+  o << ",\n";
   field("normal_force_min_true", f.normal_force_min_true);
   field("normal_force_min_solved", f.normal_force_min_solved);
   field("torque_limit_ratio_max", f.torque_limit_ratio_max);

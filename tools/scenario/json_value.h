@@ -6,6 +6,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace csb::scenario {
 
@@ -27,13 +28,25 @@ void WriteJson(std::ostream& o, const std::optional<T>& v) {
   else o << "null";
 }
 template <typename T, size_t N>
-void WriteJson(std::ostream& o, const std::array<T, N>& a) {
+void WriteJson(std::ostream& o, const std::array<T, N>& a);
+template <typename T>
+void WriteJson(std::ostream& o, const std::vector<T>& v);
+
+// A list of values as a JSON array, each written by its WriteJson (lists of lists included).
+template <typename Range>
+void WriteJsonList(std::ostream& o, const Range& items) {
   o << "[";
-  for (size_t i = 0; i < N; ++i) {
-    if (i) o << ", ";
-    WriteJson(o, a[i]);
+  bool first = true;
+  for (const auto& item : items) {
+    if (!first) o << ", ";
+    first = false;
+    WriteJson(o, item);
   }
   o << "]";
 }
+template <typename T, size_t N>
+void WriteJson(std::ostream& o, const std::array<T, N>& a) { WriteJsonList(o, a); }
+template <typename T>
+void WriteJson(std::ostream& o, const std::vector<T>& v) { WriteJsonList(o, v); }
 
 }  // namespace csb::scenario

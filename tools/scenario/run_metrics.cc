@@ -314,12 +314,8 @@ std::string MetricsAccumulator::ToJson() const {
   for (size_t i = 0; i < spec_.obstacles.size(); ++i)
     o << (i ? ", " : "") << "[" << spec_.obstacles[i].x << ", " << spec_.obstacles[i].y << ", "
       << spec_.obstacles[i].radius << "]";
-  o << "],\n  \"min_obstacle_clearance\": [";
-  for (size_t i = 0; i < m_.obstacle_clearance.size(); ++i) {
-    o << (i ? ", " : "");
-    WriteJson(o, m_.obstacle_clearance[i]);
-  }
   o << "],\n";
+  field("min_obstacle_clearance", m_.obstacle_clearance);
   field("obstacles_passed", m_.obstacles_passed);
   // The upright part's contact figures at the top level; the part after a fall apart.
   WriteContactFiguresJson(m_.upright, "  ", true, o);
