@@ -2,9 +2,6 @@
 // stack that is running, simulated or real, and leaves the robot standing when the spec's time is up, on Ctrl-C,
 // or when a process reports a fault. Exit codes: 0 done or stopped, 2 bad spec or flags, 3 transport, 4 no
 // board state (the estimator is gone).
-#include <signal.h>
-
-#include <cerrno>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -65,9 +62,7 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "mission: %s, %.1f s\n", spec.name.c_str(), spec.duration_s);
   int rc = 0;
   while (!player.over()) {
-    errno = 0;
-    // Ctrl-C interrupts LCM's wait (EINTR): that is the operator stopping the mission, not LCM failing.
-    if (csb::HandleAvailable(&lcm, 20) < 0 && errno != EINTR) {
+    if (csb::HandleAvailable(&lcm, 20) < 0) {  // a Ctrl-C interrupting the wait is no failure: the flag below
       player.Stop("LCM failed");
       rc = 3;
     }
