@@ -18,6 +18,7 @@
 
 #include <csb/parse_flags.h>
 #include "csb/channels.h"
+#include "csb/exit_codes.h"
 #include "csb/hw_bridge/can_transport.h"
 #include "csb/hw_bridge/hw_bridge.h"
 #include "csb/hw_bridge/supervisor_config.h"
@@ -25,9 +26,6 @@
 #include "csb/stop_signal.h"
 
 namespace {
-constexpr int kExitBadConfig = 2;
-constexpr int kExitTransport = 3;
-
 
 // The board node's frames from a unix SOCK_SEQPACKET socket, one can_frame per record (robot_emulator, where the
 // kernel has no CAN). Returns the descriptor, or -1 with the reason in *error.
@@ -70,7 +68,7 @@ int main(int argc, char** argv) {
   if (can_interface.empty() && can_socket.empty() && !no_board) {
     std::cerr << "hw_bridge: no board: give --can-interface IFACE (the board's CAN bus, e.g. can0), or --no-board "
                  "to run without the board's sensors\n";
-    return kExitBadConfig;
+    return csb::kExitBadConfiguration;
   }
 
   std::string error;
@@ -82,12 +80,12 @@ int main(int argc, char** argv) {
     error = "local address '" + udp_config.local_address + "' is not an IPv4 address";
   if (!config || !error.empty()) {
     std::cerr << "hw_bridge: " << error << "\n";
-    return kExitBadConfig;
+    return csb::kExitBadConfiguration;
   }
   UdpTransport udp;
   if (!udp.Open(udp_config, &error)) {
     std::cerr << "hw_bridge: " << error << "\n";
-    return kExitTransport;
+    return csb::kExitTransport;
   }
   std::optional<CanTransport> can;
   if (!can_interface.empty() || !can_socket.empty()) {
@@ -95,14 +93,14 @@ int main(int argc, char** argv) {
                                          : OpenBoardCanSocket(can_interface, &error);
     if (fd < 0) {
       std::cerr << "hw_bridge: " << error << "\n";
-      return kExitTransport;
+      return csb::kExitTransport;
     }
     can.emplace(fd);
   }
   lcm::LCM lcm(lcm_url);
   if (!lcm.good()) {
     std::cerr << "hw_bridge: cannot open LCM at '" << lcm_url << "'\n";
-    return kExitTransport;
+    return csb::kExitTransport;
   }
 
   std::cout << "hw_bridge: robot " << udp_config.robot_address << ":" << udp_config.robot_port << ", local "

@@ -5,9 +5,9 @@
 
 #include <CLI/CLI.hpp>
 
-namespace csb {
+#include "csb/exit_codes.h"
 
-inline constexpr int kExitBadFlags = 2;
+namespace csb {
 
 // Returns -1 when the process goes on, else the exit code for main to return:
 //   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
@@ -18,7 +18,7 @@ inline int ParseFlags(CLI::App& app, int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return kExitBadFlags;
+    return kExitBadConfiguration;
   }
   return -1;
 }
