@@ -37,11 +37,18 @@ EstimatorLoop::EstimatorLoop(lcm::LCM* lcm, const EstimatorConfig& config, const
 }
 
 int EstimatorLoop::Run(const volatile std::sig_atomic_t* stop) {
+  int rc = 0;
   while (!*stop) {
-    if (HandleAvailable(lcm_, 1) < 0) return *stop ? 0 : 1;  // a stop signal interrupts the wait
+    if (HandleAvailable(lcm_, 1) < 0) {
+      rc = *stop ? 0 : 1;  // a stop signal interrupts the wait
+      break;
+    }
     UpdateStatus(MonotonicMicros());
   }
-  return 0;
+  // A final status with the last counters: the detections of the last 100 ms are not lost with the process.
+  last_status_us_ = -1;
+  UpdateStatus(MonotonicMicros());
+  return rc;
 }
 
 void EstimatorLoop::OnBoardSensors(const lcm::ReceiveBuffer* buffer, const std::string&) {

@@ -42,11 +42,11 @@ struct ScenarioRun {
   std::string out;
 };
 
-ScenarioRun RunScenario(const std::string& name, const std::vector<std::string>& extra, bool keep_log = false) {
+ScenarioRun RunScenario(const std::string& name, const std::vector<std::string>& extra) {
   ScenarioRun run;
   run.out = ::testing::TempDir() + "faults_" + name + "_" + std::to_string(getpid());
-  std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", run.out, "--overwrite", "--no-plots", "--quiet"};
-  if (!keep_log) argv.push_back("--no-log");
+  std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", run.out, "--overwrite", "--no-plots", "--quiet",
+                                   "--no-log"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   process::ChildProcess runner(argv, run.out + ".log");
   const int rc = runner.Wait(600);
@@ -218,27 +218,20 @@ TEST(FaultsInTheLoop, VelocityMeetsItsBoundsWith3msDelayAnd1msJitter) {
 }
 
 // (d) The IMU freezes (good flag on, readings repeated) at 4 s while Cassie stands with sensor noise on: the
-// estimator reports it within 50 ms of message time.
+// estimator reports it within 50 ms of message time. Its counters are read from the report (the runner hears the
+// estimator's final status as it stops), not from the tail of the log, which a loaded machine's logger may not
+// have written when it is stopped.
 TEST(FaultsInTheLoop, FrozenImuIsDetectedWithin50ms) {
-  const ScenarioRun run =
-      RunScenario("stand", {"--duration", "5", "--fault-proxy", "--freeze-imu-at 4"}, true);
+  const ScenarioRun run = RunScenario("stand", {"--duration", "5", "--fault-proxy", "--freeze-imu-at 4"});
   ASSERT_TRUE(run.metrics);
   const int64_t frozen_from = run.proxy["first_frozen_utime"].as<int64_t>();
   ASSERT_GE(frozen_from, 4'000'000);
-  lcm::LogFile log(run.out + "/run.lcmlog", "r");
-  ASSERT_TRUE(log.good());
-  int64_t detections = -1, detected_at = -1;
-  const std::string status_channel = std::string(channel::kStatusPrefix) + "estimator";
-  for (const lcm::LogEvent* e = log.readNextEvent(); e != nullptr; e = log.readNextEvent()) {
-    if (e->channel != status_channel) continue;
-    process_status_t s;
-    if (!CheckedDecode(e->data, e->datalen, &s)) continue;
-    for (int i = 0; i < s.num_counters; ++i) {
-      if (s.counter_name[i] == "imu_frozen_detections") detections = s.counter_value[i];
-      if (s.counter_name[i] == "imu_frozen_detected_utime") detected_at = s.counter_value[i];
-    }
-  }
-  EXPECT_EQ(detections, 1);  // the live IMU before the freeze was never taken for a frozen one
+  const YAML::Node estimator = run.metrics["process_counters"]["estimator"];
+  ASSERT_TRUE(estimator.IsMap());
+  // Its last status counts every robot sample of the run: it is the final one, after the last sample.
+  EXPECT_NEAR(estimator["robot_samples"].as<double>(), 2000 * 5, 2);
+  EXPECT_EQ(estimator["imu_frozen_detections"].as<int>(), 1);  // the live IMU before the freeze never counted
+  const int64_t detected_at = estimator["imu_frozen_detected_utime"].as<int64_t>();
   const double latency_ms = 1e-3 * static_cast<double>(detected_at - frozen_from);
   std::printf("frozen IMU: frozen from %.4f s, detected at %.4f s: %.1f ms\n", 1e-6 * frozen_from,
               1e-6 * detected_at, latency_ms);

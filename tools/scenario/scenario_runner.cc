@@ -158,9 +158,15 @@ const RunProcess* FirstStopped(std::vector<RunProcess>& helpers, int* rc) {
   return nullptr;
 }
 
-void StopAll(std::vector<RunProcess>& helpers) {
+// Listens while they stop, so that their final statuses (the last counters) reach the metrics.
+void StopAll(std::vector<RunProcess>& helpers, lcm::LCM* lcm = nullptr) {
   for (auto& h : helpers) h.child->Signal(SIGINT);
-  for (auto& h : helpers) h.child->Wait(3);
+  const int64_t give_up = MonotonicMicros() + 3'000'000;
+  for (auto& h : helpers) {
+    while (lcm != nullptr && h.child->Running() && MonotonicMicros() < give_up) HandleAvailable(lcm, 5);
+    h.child->Wait(3);
+  }
+  if (lcm != nullptr) HandleAvailable(lcm, 5);
 }
 
 // Any start but the scene's own (0, 0), heading pi/2, is passed on; the scene's is not named on the command line.
@@ -327,7 +333,7 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetr
   for (int i = 0; i < 50; ++i) HandleAvailable(&lcm, 2);
   // sim_bridge stopping early (its peer gone) is usually a helper's failure: that one is named.
   if (!failed && sim_rc != 0 && !stopped_after_fall) failed = FirstStopped(helpers, &rc);
-  StopAll(helpers);
+  StopAll(helpers, &lcm);
   if (failed) return ReportFailure(*failed, rc);
   if (!sim.child->started() || (sim_rc != 0 && !stopped_after_fall)) return ReportFailure(sim, sim_rc);
   if (!op.have_truth()) {
