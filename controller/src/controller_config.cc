@@ -54,6 +54,7 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   c.delay_compensation.transport_delay_ms = r.AtLeast("delay_compensation.transport_delay_ms", 0);
   if (c.delay_compensation.actuation_delay_ms + c.delay_compensation.transport_delay_ms > 50)
     r.Fail("delay_compensation", "delays above 50 ms in all: a prediction that far is no help to a balance loop");
+  c.delay_compensation.rate_gain_tuned_delay_ms = r.Number("delay_compensation.rate_gain_tuned_delay_ms", 0.1, 50);
   c.qp.max_iterations = r.Integer("qp.max_iterations", 1, kMaxQpIterations);
   RideSettings& ride = c.ride;
   ride.frequency = r.AtLeast("ride.frequency", 0.1);

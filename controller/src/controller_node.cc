@@ -19,7 +19,7 @@ constexpr int64_t kRestartedCountGap = 2000;
 ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, int8_t initial_mode,
                                const std::string& state_channel_prefix, const NodeTiming& timing)
     : lcm_(lcm),
-      config_(config),
+      config_(WithDelayScaledGains(config)),  // the gains the configured delay asks for
       model_(cassie_model::CassieModel::FromUrdfFile(config.urdf_path)),
       balance_(config_, model_),
       safety_(config.safety),

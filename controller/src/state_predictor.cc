@@ -9,6 +9,14 @@ namespace csb::controller {
 StatePredictor::StatePredictor(const DelayCompensationSettings& settings)
     : horizon_s_(settings.enabled ? 1e-3 * (settings.actuation_delay_ms + settings.transport_delay_ms) : 0.0) {}
 
+ControllerConfig WithDelayScaledGains(const ControllerConfig& config) {
+  ControllerConfig scaled = config;
+  const double horizon_ms = 1e3 * StatePredictor(config.delay_compensation).horizon_s();
+  const double tuned_ms = config.delay_compensation.rate_gain_tuned_delay_ms;
+  if (horizon_ms > tuned_ms && tuned_ms > 0) scaled.gains.dr *= tuned_ms / horizon_ms;
+  return scaled;
+}
+
 void RotateByBodyRate(const double omega[3], double h, double q[4]) {
   const double angle = h * std::sqrt(omega[0] * omega[0] + omega[1] * omega[1] + omega[2] * omega[2]);
   if (!(angle > 0.0) || !std::isfinite(angle)) return;  // no rotation, or nothing a prediction should act on

@@ -23,6 +23,7 @@ DelayCompensationSettings Settings(bool enabled, double actuation_ms, double tra
   s.enabled = enabled;
   s.actuation_delay_ms = actuation_ms;
   s.transport_delay_ms = transport_ms;
+  s.rate_gain_tuned_delay_ms = 3.5;
   return s;
 }
 
@@ -124,6 +125,31 @@ TEST(StatePredictor, ANonFiniteRateLeavesTheOrientationToTheSafetyMonitor) {
   EXPECT_TRUE(std::isnan(p.pelvis_position[0]));  // a NaN rate still shows: the monitor damps on it
 }
 
+ControllerConfig ShippedWith(bool enabled, double transport_ms) {
+  ControllerConfig c = LoadControllerConfig(CSB_CONTROLLER_CONFIG);
+  c.delay_compensation = Settings(enabled, 3.0, transport_ms);
+  return c;
+}
+
+// The pelvis rate gain keeps its crossover-times-delay: halved when the horizon is twice the tuned delay, and
+// never raised above the configured gain for a shorter horizon; the other gains stay as configured.
+TEST(DelayScaledGains, ThePelvisRateGainShrinksWithTheHorizonBeyondItsTunedDelay) {
+  const ControllerConfig twice = ShippedWith(true, 4.0);  // 7 ms against the tuned 3.5 ms
+  const ControllerConfig scaled = WithDelayScaledGains(twice);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(scaled.gains.dr[i], 0.5 * twice.gains.dr[i]) << i;
+    EXPECT_EQ(scaled.gains.kr[i], twice.gains.kr[i]) << i;
+    EXPECT_EQ(scaled.gains.kd_com[i], twice.gains.kd_com[i]) << i;
+    EXPECT_EQ(scaled.gains.kp_com[i], twice.gains.kp_com[i]) << i;
+  }
+  const ControllerConfig tuned = ShippedWith(true, 0.5);  // 3.5 ms: the delay the gain was tuned at
+  EXPECT_EQ(WithDelayScaledGains(tuned).gains.dr, tuned.gains.dr);
+  const ControllerConfig shorter = ShippedWith(true, 0.0);  // 3 ms
+  EXPECT_EQ(WithDelayScaledGains(shorter).gains.dr, shorter.gains.dr);
+  const ControllerConfig off = ShippedWith(false, 4.0);  // no compensation: the config's gains
+  EXPECT_EQ(WithDelayScaledGains(off).gains.dr, off.gains.dr);
+}
+
 std::string ConfigWith(const std::string& name, const std::string& key, const YAML::Node& value) {
   YAML::Node cfg = YAML::LoadFile(CSB_CONTROLLER_CONFIG);
   cfg["urdf_path"] = std::string(CSB_MODEL_DIR) + "/cassie_reduced.urdf";
@@ -152,6 +178,11 @@ TEST(ControllerConfig, DelayCompensationSwitchAndDelaysAreChecked) {
   EXPECT_NE(negative.find("delay_compensation.transport_delay_ms"), std::string::npos) << negative;
   const std::string huge = LoadError(ConfigWith("huge", "actuation_delay_ms", YAML::Node(1e300)));
   EXPECT_NE(huge.find("delay_compensation"), std::string::npos) << huge;
+  const std::string zero = LoadError(ConfigWith("zero", "rate_gain_tuned_delay_ms", YAML::Node(0.0)));
+  EXPECT_NE(zero.find("delay_compensation.rate_gain_tuned_delay_ms"), std::string::npos) << zero;
+  EXPECT_EQ(LoadControllerConfig(ConfigWith("tuned", "rate_gain_tuned_delay_ms", YAML::Node(2.0)))
+                .delay_compensation.rate_gain_tuned_delay_ms,
+            2.0);
 }
 
 }  // namespace

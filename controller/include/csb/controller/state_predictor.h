@@ -29,6 +29,12 @@ class StatePredictor {
   board_state_t board_{};
 };
 
+// The config with its gains as the delay asks: the pelvis rate gain dr scaled by rate_gain_tuned_delay_ms over
+// the prediction horizon when the horizon is the longer (a rate loop's phase lag at its crossover grows with
+// crossover times delay, and the crossover with the gain), else the config unchanged. Measured: with 3 ms +-1 ms
+// of added state delay the shipped dr makes the pelvis oscillate at the feet's friction limit until Cassie falls.
+ControllerConfig WithDelayScaledGains(const ControllerConfig& config);
+
 // Turns the quaternion q (w, x, y, z; body in world) by the body-frame angular velocity omega for h seconds:
 // q * exp(omega h / 2), normalised.
 void RotateByBodyRate(const double omega[3], double h, double q[4]);

@@ -39,6 +39,7 @@ delay_compensation:
   enabled: false
   actuation_delay_ms: 3
   transport_delay_ms: 0.5
+  rate_gain_tuned_delay_ms: 3.5
 
 qp:
   max_iterations: 60
