@@ -18,14 +18,6 @@ csb_add_gtest(test_faults_in_the_loop SOURCES test_faults_in_the_loop.cc
         StandHoldsHeightWith3msDelayAnd1msJitter VelocityMeetsItsBoundsWith3msDelayAnd1msJitter
         KilledControllerZeroesTheTorquesAndARestartCommandsAgain
         KilledEstimatorBringsDampingWithin10msAndARestartCommandsAgain)
-# The jitter targets are not met yet (docs/realtime.md, "Delay compensation"): with 3 ms +- 1 ms on every state
-# and the compensated controller, standing falls at 2.55 s (needs < 0.03 m height error) and the velocity run
-# stays upright but does not ride (mean speed -0.01 m/s against 0.5, pelvis height error 0.118 m). The held
-# answers of the samples a jitter leaves without a new state age past the fixed prediction horizon. Kept at
-# their targets and not run; by hand:
-# tests/run_in_netns.sh build/tests/reliability/test_faults_in_the_loop --gtest_filter='*Jitter*'
-set_tests_properties(reliability.StandHoldsHeightWith3msDelayAnd1msJitter
-                     reliability.VelocityMeetsItsBoundsWith3msDelayAnd1msJitter PROPERTIES DISABLED TRUE)
 # The kill cases time the safe state against the wall clock under SCHED_FIFO: alone, so that no other real-time
 # test competes with them for the two cores.
 set_tests_properties(reliability.KilledControllerZeroesTheTorquesAndARestartCommandsAgain

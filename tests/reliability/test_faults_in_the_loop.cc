@@ -176,8 +176,8 @@ void ExpectEverySampleDelayed(const ScenarioRun& run, double seconds) {
 }
 
 // (g) A constant 3 ms added to every state message (6 samples; with the torque delay 6.5 ms from sample to
-// torque): standing, the pelvis holds its height within 3 cm. (The board drifts more than without delay: its
-// displacement is printed, see docs/reliability.md.)
+// torque): standing, the pelvis holds its height within 3 cm (measured 0.0273 m) and the board stays within 5 mm
+// (1.2 mm, as without delay; the shipped rate gain rocked it by 2-4 cm, see docs/realtime.md).
 TEST(FaultsInTheLoop, StandHoldsHeightWithA3msStateDelay) {
   const ScenarioRun run = RunDelayed("stand", {"--duration", "10"}, "--delay-ms 3");
   ASSERT_TRUE(run.metrics.IsMap());
@@ -187,11 +187,12 @@ TEST(FaultsInTheLoop, StandHoldsHeightWithA3msStateDelay) {
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 10.0, 0.02);
   EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.03);
+  EXPECT_LT(m["board_displacement_max"].as<double>(), 0.005);
 }
 
 // (h) 3 ms +- 1 ms: each sample's two states delayed by 2 to 4 ms drawn at random (seeded), so that states
-// overtake each other and some samples see no new one: the pelvis holds its height within 3 cm. (Not met yet:
-// Cassie falls at 2.55 s; the case is not run by ctest, see CMakeLists.txt.)
+// overtake each other and some samples see no new one (held commands): the pelvis holds its height within 3 cm.
+// (Measured 0.0273 m with the rate gain scaled for the 6.5 ms horizon; with the shipped gain Cassie fell at 2.55 s.)
 TEST(FaultsInTheLoop, StandHoldsHeightWith3msDelayAnd1msJitter) {
   const ScenarioRun run = RunDelayed("stand", {"--duration", "10"}, "--delay-ms 2 --jitter-ms 2 --seed 1");
   ASSERT_TRUE(run.metrics.IsMap());
@@ -201,10 +202,12 @@ TEST(FaultsInTheLoop, StandHoldsHeightWith3msDelayAnd1msJitter) {
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 10.0, 0.02);
   EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.03);
+  EXPECT_LT(m["board_displacement_max"].as<double>(), 0.005);  // measured 1.2 mm: no rocking
 }
 
 // (i) The same delay and jitter while riding: the velocity scenario meets the bounds of
-// System.VelocityTrackingFromRest. (Not met yet: upright, but mean speed -0.01 m/s; not run by ctest.)
+// System.VelocityTrackingFromRest. (Measured: mean speed 0.499 m/s, RMS error 0.004 m/s, lateral drift 0.09 m;
+// with the shipped rate gain upright but not riding, mean speed -0.01 m/s.)
 TEST(FaultsInTheLoop, VelocityMeetsItsBoundsWith3msDelayAnd1msJitter) {
   const ScenarioRun run = RunDelayed("velocity", {}, "--delay-ms 2 --jitter-ms 2 --seed 1");
   ASSERT_TRUE(run.metrics.IsMap());
