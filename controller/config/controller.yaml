@@ -39,7 +39,7 @@ delay_compensation:             # the state is predicted over this delay before 
   enabled: false
   actuation_delay_ms: 3         # command to joint torque: Cassie's drives (sim_bridge's torque_delay_steps)
   transport_delay_ms: 0.5       # sample to command: about the measured latency p50 (docs/realtime.md)
-  rate_gain_tuned_delay_ms: 3.5 # sample to torque at which balance.dr was tuned: a longer horizon h scales dr by 3.5/h
+  rate_gain_tuned_delay_ms: 3.5 # sample to torque at which balance.dr was tuned; a longer horizon h: dr x 3.5/h
 
 qp:
   max_iterations: 60

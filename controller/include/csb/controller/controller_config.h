@@ -57,7 +57,7 @@ struct DelayCompensationSettings {
   double actuation_delay_ms;      // command to torque at the joints (the drives)
   double transport_delay_ms;      // sample to command: the measured latency of the link and the stack
   // The sample-to-torque delay at which the pelvis rate gain balance.dr was tuned. A longer horizon scales dr by
-  // this over the horizon (DelayScaledGains): the rate loop's phase lag at its crossover, crossover times delay,
+  // this over the horizon (WithDelayScaledGains): the rate loop's phase lag at its crossover, crossover times delay,
   // stays what it was tuned at, where the prediction of positions alone leaves it to oscillate.
   double rate_gain_tuned_delay_ms;
 };

@@ -4,7 +4,8 @@
 // angular velocity, the board's planar state likewise): a first-order predictor, which removes the phase lag of
 // the position feedback that a delay of a few milliseconds turns into a sag and an oscillation. The message's
 // clock and sample number are kept, so that everything timed by the sample (the ride planner, the operator gate,
-// the answer's sample_seq) is unchanged. Nothing is allocated: the predictions live in the predictor.
+// the answer's sample_seq) is unchanged. Nothing is allocated: the predictions live in the predictor. Beyond the
+// delay the gains were tuned at, the pelvis rate gain is lowered as well (WithDelayScaledGains, below).
 #pragma once
 
 #include <csb/board_state_t.hpp>
@@ -32,7 +33,7 @@ class StatePredictor {
 // The config with its gains as the delay asks: the pelvis rate gain dr scaled by rate_gain_tuned_delay_ms over
 // the prediction horizon when the horizon is the longer (a rate loop's phase lag at its crossover grows with
 // crossover times delay, and the crossover with the gain), else the config unchanged. Measured: with 3 ms +-1 ms
-// of added state delay the shipped dr makes the pelvis oscillate at the feet's friction limit until Cassie falls.
+// of added state delay the shipped dr rocks the pelvis on the feet until they slip and Cassie falls.
 ControllerConfig WithDelayScaledGains(const ControllerConfig& config);
 
 // Turns the quaternion q (w, x, y, z; body in world) by the body-frame angular velocity omega for h seconds:
