@@ -206,7 +206,7 @@ TEST(FaultsInTheLoop, StandHoldsHeightWith3msDelayAnd1msJitter) {
 }
 
 // (i) The same delay and jitter while riding: the velocity scenario meets the bounds of
-// System.VelocityTrackingFromRest. (Measured: mean speed 0.499 m/s, RMS error 0.004 m/s, lateral drift 0.09 m;
+// System.VelocityTrackingFromRest. (Measured: mean speed 0.499 m/s, RMS error 0.004 m/s, lateral drift 0.10 m;
 // with the shipped rate gain upright but not riding, mean speed -0.01 m/s.)
 TEST(FaultsInTheLoop, VelocityMeetsItsBoundsWith3msDelayAnd1msJitter) {
   const ScenarioRun run = RunDelayed("velocity", {}, "--delay-ms 2 --jitter-ms 2 --seed 1");
