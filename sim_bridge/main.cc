@@ -73,6 +73,10 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->expected(3)
       ->check(FiniteIn(-1e4, 1e4));
+  app.add_option("--lockstep-ahead", options.lockstep_ahead,
+                 "lockstep: samples simulated ahead of the oldest unanswered one, at most the torque delay, which "
+                 "leaves every torque unchanged (default: the torque delay; 0: one step per answer)")
+      ->check(CLI::Range(0, 64));
   app.add_option("--give-up", options.lockstep_give_up_s, "lockstep: exit when no command comes for this long (s)")
       ->check(FiniteIn(0.1, 3600.0));
   csb::ModelVariation variation;
@@ -108,6 +112,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (no_noise) options.noise.enabled = false;
+  const int torque_delay = options.noise.enabled ? options.noise.torque_delay_steps : 0;
+  if (options.lockstep_ahead > torque_delay) {
+    std::fprintf(stderr, "sim_bridge: --lockstep-ahead %d exceeds the torque delay (%d steps): answers would act "
+                 "later than on the robot\n", options.lockstep_ahead, torque_delay);
+    return 2;
+  }
 
   std::string error;
   if (!obstacles.empty()) {

@@ -3,6 +3,7 @@
 #include <poll.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -23,6 +24,16 @@ SimLoop::SimLoop(lcm::LCM* lcm, std::unique_ptr<CassieBoardSim> sim, const SimLo
       board_pub_(lcm, channel::kBoardSensors),
       truth_pub_(lcm, channel::kGroundTruth, 1 << 16),
       status_(lcm, "sim_bridge") {
+  torque_delay_steps_ = options.noise.enabled ? std::clamp(options.noise.torque_delay_steps, 0,
+                                                           TorqueDelayLine::kMaxDelay) : 0;
+  lockstep_ahead_ = options.lockstep_ahead < 0 ? torque_delay_steps_
+                                               : std::min(options.lockstep_ahead, torque_delay_steps_);
+  if (options_.lockstep) {
+    // Sized once: copying a sample into its slot later reuses the slot's arrays.
+    sim_->ReadGroundTruth(&truth_);
+    in_flight_.resize(kInFlightSlots);
+    for (InFlightSample& slot : in_flight_) slot.truth = truth_;
+  }
   c_steps_ = status_.AddCounter("steps");
   c_commands_ = status_.AddCounter("commands");
   c_dropped_ = status_.AddCounter("commands_dropped_invalid");
@@ -33,6 +44,7 @@ SimLoop::SimLoop(lcm::LCM* lcm, std::unique_ptr<CassieBoardSim> sim, const SimLo
   c_timeouts_ = status_.AddCounter("command_timeouts");
   c_warnings_ = status_.AddCounter("mujoco_warnings");
   c_repeated_ = status_.AddCounter("commands_repeated");
+  c_lost_answers_ = status_.AddCounter("lockstep_lost_answers");
   c_latency_samples_ = status_.AddCounter("latency_samples");
   c_latency_p50_ = status_.AddCounter("latency_p50_us");
   c_latency_p90_ = status_.AddCounter("latency_p90_us");
@@ -51,21 +63,68 @@ void SimLoop::OnCommand(const lcm::ReceiveBuffer*, const std::string&, const mot
   }
   const int64_t now = MonotonicMicros();
   NoteAnswered(msg->sample_seq, now);
-  if (options_.lockstep && msg->sample_seq != seq_) {  // an answer to an older sample, or from the future
+  if (options_.lockstep) {
+    TakeLockstepAnswer(*msg, now);
+    return;
+  }
+  command_ = *msg;
+  have_command_ = true;
+  last_command_wall_us_ = now;
+  status_.Increment(c_commands_);
+}
+
+void SimLoop::TakeLockstepAnswer(const motor_command_t& msg, int64_t wall_us) {
+  const bool in_flight = msg.sample_seq >= 0 && msg.sample_seq <= seq_ && msg.sample_seq > seq_ - kInFlightSlots &&
+                         Slot(msg.sample_seq).seq == msg.sample_seq;
+  if (!in_flight) {  // an answer to a sample long gone, or from the future
     status_.Increment(c_stale_);
     return;
   }
-  if (options_.lockstep && command_for_current_) {
+  InFlightSample& slot = Slot(msg.sample_seq);
+  if (slot.answered) {
     // A second answer to the same sample (say, the controller's damping after a pause of the loop) would make
     // the step depend on which of the two came first: the first one is the answer, as on the robot.
     status_.Increment(c_repeated_);
     return;
   }
-  command_ = *msg;
+  slot.command = msg;
+  slot.answered = true;
+  newest_answered_ = std::max(newest_answered_, msg.sample_seq);
+  while (oldest_unanswered_ <= seq_ && Slot(oldest_unanswered_).answered) ++oldest_unanswered_;
+  command_ = msg;
   have_command_ = true;
-  command_for_current_ = true;
-  last_command_wall_us_ = now;
+  last_command_wall_us_ = wall_us;
   status_.Increment(c_commands_);
+}
+
+bool SimLoop::LockstepStepAllowed() const {
+  // Until the first answer the loop waits on sample 0 (the other processes may still be joining); then sample
+  // seq_ may be stepped when every sample up to lockstep_ahead_ before it has its answer. The torque acting in
+  // that step answered the sample torque_delay_steps_ before it, which is among them.
+  if (newest_answered_ < 0) return false;
+  return seq_ - oldest_unanswered_ < lockstep_ahead_;
+}
+
+void SimLoop::RecoverLockstep() {
+  if (newest_answered_ > oldest_unanswered_) {
+    // The controller answers in order: a later answer means this sample's state or answer was lost. The robot
+    // would go on holding the last command; so does the simulation, and the report counts it.
+    InFlightSample& slot = Slot(oldest_unanswered_);
+    slot.command = Slot(oldest_unanswered_ - 1).command;
+    slot.answered = true;
+    while (oldest_unanswered_ <= seq_ && Slot(oldest_unanswered_).answered) ++oldest_unanswered_;
+    status_.Increment(c_lost_answers_);
+    return;
+  }
+  status_.Increment(c_resends_);  // a late subscriber may have missed it
+  PublishInFlight(Slot(seq_));
+}
+
+void SimLoop::PublishInFlight(const InFlightSample& s) {
+  truth_pub_.Publish(s.truth);
+  if (s.has_board) board_pub_.Publish(s.board);
+  output_pub_.Publish(s.output);
+  NotePublished(s.seq, MonotonicMicros());
 }
 
 void SimLoop::PublishSample() {
@@ -85,6 +144,14 @@ void SimLoop::PublishSample() {
   if (board_sample) board_pub_.Publish(board_);
   output_pub_.Publish(output_);
   NotePublished(seq_, MonotonicMicros());
+  if (!options_.lockstep) return;
+  InFlightSample& slot = Slot(seq_);
+  slot.seq = seq_;
+  slot.answered = false;
+  slot.has_board = board_sample;
+  slot.output = output_;
+  if (board_sample) slot.board = board_;
+  slot.truth = truth_;
 }
 
 void SimLoop::NotePublished(int64_t seq, int64_t wall_us) {
@@ -103,18 +170,31 @@ void SimLoop::NoteAnswered(int64_t seq, int64_t wall_us) {
   latency_.Record(wall_us - published_wall_us_[slot]);
 }
 
-void SimLoop::ApplyCommandAndStep() {
+std::array<double, kNumMotors> SimLoop::TorqueOf(const motor_command_t& command,
+                                                 const double* motor_velocity) const {
   std::array<double, kNumMotors> torque{};
-  if (have_command_) {
-    for (int i = 0; i < kNumMotors; ++i) {
-      switch (command_.mode) {
-        case motor_command_t::MODE_TORQUE: torque[i] = command_.torque[i]; break;
-        case motor_command_t::MODE_DAMPING: torque[i] = -command_.damping[i] * output_.motor_velocity[i]; break;
-        default: torque[i] = 0.0;
-      }
+  for (int i = 0; i < kNumMotors; ++i) {
+    switch (command.mode) {
+      case motor_command_t::MODE_TORQUE: torque[i] = command.torque[i]; break;
+      case motor_command_t::MODE_DAMPING: torque[i] = -command.damping[i] * motor_velocity[i]; break;
+      default: torque[i] = 0.0;
     }
   }
-  sim_->SetMotorTorques(delay_.Push(torque));
+  return torque;
+}
+
+void SimLoop::ApplyCommandAndStep() {
+  if (options_.lockstep) {
+    // The torque delay as a look-up: the answer to the sample torque_delay_steps_ ago acts now (nothing before
+    // the first samples' answers, as the delay line starts empty).
+    const int64_t acting = seq_ - torque_delay_steps_;
+    const InFlightSample& slot = Slot(acting < 0 ? 0 : acting);
+    sim_->SetMotorTorques(acting < 0 ? std::array<double, kNumMotors>{}
+                                     : TorqueOf(slot.command, slot.output.motor_velocity));
+  } else {
+    sim_->SetMotorTorques(delay_.Push(have_command_ ? TorqueOf(command_, output_.motor_velocity)
+                                                    : std::array<double, kNumMotors>{}));
+  }
   const PelvisPush& p = options_.push;
   const bool pushing = p.start_s >= 0 && sim_->time() >= p.start_s && sim_->time() < p.start_s + p.duration_s;
   sim_->SetPelvisForce(pushing ? p.force[0] : 0, pushing ? p.force[1] : 0, pushing ? p.force[2] : 0);
@@ -166,27 +246,32 @@ int SimLoop::RunLockstep() {
   PublishSample();
   while (sim_->step_count() < total_steps && !StopRequested(stop_)) {
     // A bounded batch: a stream of commands for other samples (a controller damping on a stale state) must not
-    // keep the loop from resending the sample nobody answered, nor from giving up.
-    if (HandleAvailable(lcm_, 5, 64) < 0) {
+    // keep the loop from resending the sample nobody answered, nor from giving up. No wait while a step may be
+    // taken: the answers on their way are taken as they come.
+    if (HandleAvailable(lcm_, LockstepStepAllowed() ? 0 : 5, 64) < 0) {
       std::fprintf(stderr, "sim_bridge: LCM error\n");
       return 3;
     }
     const int64_t now = MonotonicMicros();
-    if (command_for_current_) {
-      command_for_current_ = false;
+    if (LockstepStepAllowed()) {
       ApplyCommandAndStep();
       PublishSample();
       last_progress_us = last_send_us = now;
     } else if (now - last_progress_us > static_cast<int64_t>(options_.lockstep_give_up_s * 1e6)) {
       std::fprintf(stderr, "sim_bridge: no command for sample %lld within %.1f s: is a controller running?\n",
-                   static_cast<long long>(seq_), options_.lockstep_give_up_s);
+                   static_cast<long long>(oldest_unanswered_), options_.lockstep_give_up_s);
       return 4;
     } else if (now - last_send_us > options_.lockstep_resend_ms * 1000) {
-      status_.Increment(c_resends_);  // a late subscriber may have missed it
-      PublishSample();
+      RecoverLockstep();
       last_send_us = now;
     }
     PublishStatus(false);
+  }
+  // The samples stepped ahead of their answers get them before the run ends, so that every step's answer is
+  // taken and counted as with one step per answer (bounded: a controller gone by now is not waited for).
+  const int64_t drain_until = MonotonicMicros() + options_.lockstep_resend_ms * 1000;
+  while (oldest_unanswered_ < seq_ && !StopRequested(stop_) && MonotonicMicros() < drain_until) {
+    if (HandleAvailable(lcm_, 5, 64) < 0) return 3;
   }
   return 0;
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -38,6 +39,11 @@ struct SimLoopOptions {
   uint64_t seed = 1;
   SensorNoiseConfig noise;
   PelvisPush push;
+  // Lockstep: how many samples may be simulated ahead of the oldest one not answered yet. An answer acts on the
+  // joints only after the torque delay, so up to that many steps can be taken before it is needed without changing
+  // a single torque: MuJoCo steps on one core while the estimator and the controller work on the other. -1: the
+  // torque delay (the most that leaves the run unchanged); 0: one step per answer.
+  int lockstep_ahead = -1;
   int lockstep_resend_ms = 200;      // republish the current sample when no answer came in this long
   double lockstep_give_up_s = 10.0;  // exit with an error when no command at all arrives for this long
   int64_t realtime_command_timeout_us = kRobotInputTimeoutUs;  // robot behaviour: zero torque after the last command
@@ -58,6 +64,13 @@ class SimLoop {
   void OnCommand(const lcm::ReceiveBuffer*, const std::string&, const motor_command_t* msg);
   void PublishSample();
   void ApplyCommandAndStep();
+  // Lockstep: the answer to a sample in flight (the first one counts), and whether the next step may be taken.
+  void TakeLockstepAnswer(const motor_command_t& msg, int64_t wall_us);
+  bool LockstepStepAllowed() const;
+  // Lockstep, no answer for a while: the current sample again (exactly as first sent), or, when a later sample has
+  // been answered, the oldest one's answer is lost and it gets its predecessor's, as the robot holds a command.
+  void RecoverLockstep();
+  std::array<double, kNumMotors> TorqueOf(const motor_command_t& command, const double* motor_velocity) const;
   int RunLockstep();
   int RunRealtime();
   // Until the absolute CLOCK_MONOTONIC time `until`, handles LCM messages as they arrive, so that a command's time
@@ -80,7 +93,28 @@ class SimLoop {
   MessagePublisher<ground_truth_t> truth_pub_;
   StatusPublisher status_;
   int c_steps_, c_commands_, c_dropped_, c_stale_, c_resends_, c_overruns_, c_late_, c_timeouts_, c_warnings_;
-  int c_repeated_, c_latency_samples_, c_latency_p50_, c_latency_p90_, c_latency_p99_, c_latency_max_;
+  int c_repeated_, c_lost_answers_, c_latency_samples_, c_latency_p50_, c_latency_p90_, c_latency_p99_, c_latency_max_;
+
+  // Lockstep: the samples in flight by seq modulo kInFlightSlots: what was published (a resend is the same
+  // bytes, not new sensor noise) and the answer taken for it (damping acts on the velocities of its own sample).
+  struct InFlightSample {
+    int64_t seq = -1;
+    bool answered = false;
+    bool has_board = false;
+    motor_command_t command{};
+    robot_output_t output{};
+    board_sensors_t board{};
+    ground_truth_t truth{};
+  };
+  static constexpr int kInFlightSlots = 2 * TorqueDelayLine::kMaxDelay + 2;
+  InFlightSample& Slot(int64_t seq) { return in_flight_[static_cast<size_t>(seq % kInFlightSlots)]; }
+  const InFlightSample& Slot(int64_t seq) const { return in_flight_[static_cast<size_t>(seq % kInFlightSlots)]; }
+  void PublishInFlight(const InFlightSample& s);
+  int torque_delay_steps_ = 0;
+  int lockstep_ahead_ = 0;
+  int64_t oldest_unanswered_ = 0;    // lockstep: every sample before it has its answer
+  int64_t newest_answered_ = -1;
+  std::vector<InFlightSample> in_flight_;
 
   robot_output_t output_{};
   board_sensors_t board_{};
@@ -88,7 +122,6 @@ class SimLoop {
   int64_t seq_ = 0;
   motor_command_t command_{};
   bool have_command_ = false;
-  bool command_for_current_ = false;
   int64_t last_command_wall_us_ = -1;
   // The publishing times of the last samples (a real-time answer may come a few periods late), by seq modulo.
   static constexpr int kLatencySlots = 64;

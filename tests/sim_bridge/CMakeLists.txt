@@ -4,6 +4,7 @@ csb_add_gtest(test_sim_bridge_process SOURCES test_sim_bridge_process.cc LIBS cs
   DEFINES CSB_SIM_BRIDGE="$<TARGET_FILE:sim_bridge>" DEPENDS sim_bridge
   NETNS PREFIX sim_bridge.process. FILTER_PREFIX SimBridgeProcess. PROPERTIES TIMEOUT 120
   CASES LockstepStepsOncePerCommandWithConsistentClock SameSeedIsBitIdenticalDifferentSeedIsNot
+        AnswersUpToTheTorqueDelayLateLeaveTheRunUnchanged
         NanCommandIsCountedAndDropped BadStartupInputIsAClearErrorNotACrash ContradictoryOrAbsurdFlagsAreRefused
         ViewerWithoutADisplayIsRefused)
 

@@ -55,9 +55,13 @@ uint64_t HashState(const ground_truth_t& t) {
   return h;
 }
 
+// Answers every robot sample with the joint-PD hold. With answer_lag > 0 the answer to sample k goes out only when
+// sample k + answer_lag has come (the first sample is answered at once: sim_bridge waits for one answer before it
+// runs ahead): a controller that many samples behind.
 class Client {
  public:
-  Client(lcm::LCM* lcm, RunRecord* rec, bool send_nan_first) : lcm_(lcm), rec_(rec), send_nan_(send_nan_first) {
+  Client(lcm::LCM* lcm, RunRecord* rec, bool send_nan_first, int answer_lag = 0)
+      : lcm_(lcm), rec_(rec), send_nan_(send_nan_first), lag_(answer_lag) {
     lcm->subscribe(channel::kRobotOutput, &Client::OnOutput, this);
     lcm->subscribe(channel::kGroundTruth, &Client::OnTruth, this);
     lcm->subscribe(channel::kBoardSensors, &Client::OnBoard, this);
@@ -74,6 +78,13 @@ class Client {
     }
     motor_command_t cmd{};
     hold_.Compute(*msg, &cmd);
+    if (lag_ > 0 && msg->seq > 0) {
+      if (!waiting_.empty() && msg->seq <= waiting_.back().sample_seq) return;  // a resend: its answer is queued
+      waiting_.push_back(cmd);
+      if (static_cast<int>(waiting_.size()) <= lag_) return;
+      cmd = waiting_.front();
+      waiting_.erase(waiting_.begin());
+    }
     if (send_nan_) {
       motor_command_t bad = cmd;
       bad.torque[3] = std::nan("");
@@ -97,14 +108,16 @@ class Client {
   lcm::LCM* lcm_;
   RunRecord* rec_;
   bool send_nan_;
+  int lag_;
+  std::vector<motor_command_t> waiting_;
   JointPdHold hold_;
 };
 
-RunRecord RunSim(const std::vector<std::string>& extra, bool send_nan_first = false) {
+RunRecord RunSim(const std::vector<std::string>& extra, bool send_nan_first = false, int answer_lag = 0) {
   RunRecord rec;
   lcm::LCM lcm(kUrl);
   EXPECT_TRUE(lcm.good());
-  Client client(&lcm, &rec, send_nan_first);
+  Client client(&lcm, &rec, send_nan_first, answer_lag);
   const std::string log = ::testing::TempDir() + "sim_bridge_" + std::to_string(getpid()) + ".log";
   std::vector<std::string> argv = {CSB_SIM_BRIDGE, "--lockstep", "--lcm-url", kUrl};
   argv.insert(argv.end(), extra.begin(), extra.end());
@@ -152,6 +165,29 @@ TEST(SimBridgeProcess, SameSeedIsBitIdenticalDifferentSeedIsNot) {
   EXPECT_EQ(differing, 0);
   // Noise reaches the PD client, so another seed changes the trajectory: the comparison above can fail.
   EXPECT_NE(a.truth_hash.rbegin()->second, c.truth_hash.rbegin()->second);
+}
+
+// An answer acts on the joints 3 ms (6 samples) after its sample, so sim_bridge simulates up to 6 samples ahead
+// of the oldest unanswered one: a client answering each sample 6 samples late gives the bit-identical run of one
+// answering at once with one step per answer, and nothing is resent or held.
+TEST(SimBridgeProcess, AnswersUpToTheTorqueDelayLateLeaveTheRunUnchanged) {
+  RunRecord strict = RunSim({"--duration", "0.25", "--seed", "5", "--lockstep-ahead", "0"});
+  RunRecord ahead = RunSim({"--duration", "0.25", "--seed", "5"}, false, /*answer_lag=*/6);
+  ASSERT_EQ(strict.exit_code, 0) << strict.log;
+  ASSERT_EQ(ahead.exit_code, 0) << ahead.log;
+  ASSERT_EQ(strict.truth_hash.size(), 501u);
+  ASSERT_EQ(ahead.truth_hash.size(), strict.truth_hash.size());
+  int differing = 0;
+  for (const auto& [seq, hash] : strict.truth_hash) differing += (ahead.truth_hash[seq] != hash);
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(ahead.counters["steps"], 500);
+  EXPECT_EQ(ahead.counters["lockstep_resends"], 0);
+  EXPECT_EQ(ahead.counters["lockstep_lost_answers"], 0);
+  // The lag is real: with one step per answer the same client stalls the loop at sample 1, and sim_bridge gives up.
+  RunRecord stalled = RunSim({"--duration", "0.01", "--seed", "5", "--lockstep-ahead", "0", "--give-up", "0.5"},
+                             false, /*answer_lag=*/6);
+  EXPECT_EQ(stalled.exit_code, 4) << stalled.log;
+  EXPECT_EQ(stalled.counters["steps"], 1);
 }
 
 TEST(SimBridgeProcess, NanCommandIsCountedAndDropped) {
@@ -210,6 +246,9 @@ TEST(SimBridgeProcess, ContradictoryOrAbsurdFlagsAreRefused) {
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--initial-speed", "nan"}, "bad_speed"), "--initial-speed");
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--push", "1,0,10,0,0"}, "bad_push"), "--push");
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--no-such-flag"}, "bad_flag"), "--no-such-flag");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--lockstep-ahead", "7"}, "bad_ahead"), "exceeds the torque delay");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--no-noise", "--lockstep-ahead", "1"}, "bad_ahead_no_delay"),
+                "exceeds the torque delay (0 steps)");
   EXPECT_EQ(StartAndWait({CSB_SIM_BRIDGE, "--help"}, "help").exit_code, 0);
 }
 

@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
   app.add_option("--snakeboard-params", o.snakeboard_params,
                  "fitted snakeboard model for the controller (tools/identify)")
       ->check(CLI::ExistingFile);
+  app.add_option("--lockstep-ahead", o.lockstep_ahead, "samples sim_bridge simulates ahead of the oldest "
+                 "unanswered one (default: its torque delay; 0: one step per answer)")
+      ->check(CLI::Range(0, 64));
   app.add_option("--rt-priority", o.realtime_priority, "SCHED_FIFO priority of a real-time run (0: time-shared)")
       ->check(CLI::Range(0, 99));
   app.add_flag("--from-truth", o.from_truth, "development only: the estimator republishes ground truth");

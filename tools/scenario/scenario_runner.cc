@@ -182,6 +182,13 @@ std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOpt
                                   "--lcm-url", o.lcm_url, "--scene", scene,
                                   "--duration", Fmt(spec.duration_s), "--seed", std::to_string(spec.seed)};
   if (!o.noise) sim.push_back("--no-noise");
+  // The fault proxy's answers on the robot's behalf (held commands, delayed states) are timed by the samples it
+  // has seen: one step per answer.
+  if (!o.realtime && !o.fault_proxy_args.empty()) {
+    sim.insert(sim.end(), {"--lockstep-ahead", "0"});
+  } else if (!o.realtime && o.lockstep_ahead >= 0) {
+    sim.insert(sim.end(), {"--lockstep-ahead", std::to_string(o.lockstep_ahead)});
+  }
   sim.insert(sim.end(), {"--latency-histogram", o.out_dir + "/latency_histogram.csv"});
   // The feet meet the pads with the scenario's friction in the simulation too, not only in the controller.
   sim.insert(sim.end(), {"--pad-friction", Fmt(spec.friction_coefficient)});

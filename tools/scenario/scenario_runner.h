@@ -22,6 +22,7 @@ struct RunnerOptions {
   bool from_truth = false;     // development only: the estimator republishes ground truth
   bool realtime = false;       // sim_bridge at the 2 kHz wall clock instead of lockstep
   std::string snakeboard_params;  // fitted model for the controller (tools/identify); empty: the config's
+  int lockstep_ahead = -1;     // sim_bridge --lockstep-ahead; -1: its default (the torque delay)
   int realtime_priority = 20;  // SCHED_FIFO priority of the whole run when real-time; 0: time-shared
   bool noise = true;
   bool record_log = true;
