@@ -74,6 +74,7 @@ void SimLoop::OnCommand(const lcm::ReceiveBuffer*, const std::string&, const mot
 }
 
 void SimLoop::TakeLockstepAnswer(const motor_command_t& msg, int64_t wall_us) {
+  if (msg.sample_seq >= lockstep_total_steps_) return;  // the last sample: no step follows it
   const bool in_flight = msg.sample_seq >= 0 && msg.sample_seq <= seq_ && msg.sample_seq > seq_ - kInFlightSlots &&
                          Slot(msg.sample_seq).seq == msg.sample_seq;
   if (!in_flight) {  // an answer to a sample long gone, or from the future
@@ -241,6 +242,7 @@ int SimLoop::Run(const volatile std::sig_atomic_t* stop) {
 
 int SimLoop::RunLockstep() {
   const int64_t total_steps = std::llround(options_.duration_s / sim_->model()->opt.timestep);
+  lockstep_total_steps_ = total_steps;
   int64_t last_progress_us = MonotonicMicros();
   int64_t last_send_us = last_progress_us;
   PublishSample();

@@ -114,6 +114,7 @@ class SimLoop {
   int lockstep_ahead_ = 0;
   int64_t oldest_unanswered_ = 0;    // lockstep: every sample before it has its answer
   int64_t newest_answered_ = -1;
+  int64_t lockstep_total_steps_ = 0;
   std::vector<InFlightSample> in_flight_;
 
   robot_output_t output_{};
