@@ -1,6 +1,5 @@
 // The fault proxy's parts: the loss and delay decisions, the IMU faults, and the relay over LCM (in a private
 // network namespace).
-#include <unistd.h>
 
 #include <cmath>
 #include <optional>
@@ -11,6 +10,7 @@
 #include <csb/channels.h>
 #include <csb/lcm_util/checked_subscription.h>
 #include <csb/lcm_util/lcm_handle.h>
+#include <csb/monotonic_clock.h>
 #include <csb/robot_state_t.hpp>
 
 #include "fault_plan.h"
@@ -235,9 +235,13 @@ TEST(FaultProxy, RelaysUnderThePrefixAndLosesTheGivenFraction) {
     robot_state_t s{};
     s.utime = k * 500;
     s.pelvis_position[2] = 1e-6 * s.utime;
+    const int before = received;
     peer.publish(channel::kRobotState, &s);
-    HandleAvailable(&peer, 0);
-    usleep(300);  // about the estimator's rate: a burst would overflow the sockets' buffers, not test the proxy
+    // Paced by the proxy: the next state goes out once this one is relayed (or, lost by the proxy, after 5 ms),
+    // so that a loaded machine that stalls the proxy's thread cannot overflow a socket's buffer: the losses
+    // counted are the proxy's own.
+    const int64_t give_up = MonotonicMicros() + 5000;
+    while (received == before && MonotonicMicros() < give_up) HandleAvailable(&peer, 1);
   }
   for (int i = 0; i < 50; ++i) HandleAvailable(&peer, 10);
   stop = 1;
