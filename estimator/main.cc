@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   bool from_truth = false;
   std::string input_prefix;
   std::vector<double> initial_pose;
+  int board_every = 0;
   app.add_option("--lcm-url", url, "LCM URL");
   app.add_option("--config", config_path, "estimator YAML")->check(CLI::ExistingFile);
   app.add_option("--urdf", urdf, "reduced Cassie URDF")->check(CLI::ExistingFile);
@@ -39,6 +40,11 @@ int main(int argc, char** argv) {
                  "config's start.board_pose")
       ->delimiter(',')
       ->expected(3);
+  // A simulator's board samples come with its robot samples; the robot's board node has its own clock (0).
+  app.add_option("--board-every", board_every, "the board is sampled with every N-th robot sample, whose seq it "
+                 "carries (sim_bridge: 2): such a robot sample waits for its board sample; 0: the board's own "
+                 "clock, each sample taken as it comes (the robot)")
+      ->check(CLI::Range(0, 1000));
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   for (double v : initial_pose) {
     if (!(std::fabs(v) <= 1e4)) {
@@ -62,7 +68,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "estimator: config %s\n%s", config_path.c_str(),
                  csb::estimator::DescribeConfig(config).c_str());
     const csb::estimator::CassieLegKinematics kinematics(model);
-    csb::estimator::EstimatorLoop loop(&lcm, config, kinematics, input_prefix);
+    csb::estimator::EstimatorLoop loop(&lcm, config, kinematics, input_prefix, board_every);
     return loop.Run(stop);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "estimator: %s\n", e.what());

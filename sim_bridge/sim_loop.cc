@@ -3,6 +3,7 @@
 #include <poll.h>
 #include <time.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 
@@ -68,21 +69,29 @@ void SimLoop::OnCommand(const lcm::ReceiveBuffer*, const std::string&, const mot
   status_.Increment(c_commands_);
 }
 
+bool SimLoop::BoardSampleNow() const { return seq_ % kRobotSamplesPerBoardSample == 0; }
+
 void SimLoop::PublishSample() {
-  const bool board_sample = seq_ % kRobotSamplesPerBoardSample == 0;
   sim_->ReadRobotOutput(&output_);
   sim_->ReadGroundTruth(&truth_);
   output_.seq = seq_;
   truth_.sample_seq = seq_;
   sensors_.Corrupt(&output_);
-  if (board_sample) {
+  if (BoardSampleNow()) {
     sim_->ReadBoardSensors(&board_);
     board_.seq = seq_;
     sensors_.Corrupt(&board_);
   }
+  RepublishSample();
+}
+
+// The sample as it was read and corrupted: a resend draws no new noise (the noise of every later sample, and so
+// the run, would depend on how often the machine's load made a sample go unanswered) and shows the estimator the
+// same readings again.
+void SimLoop::RepublishSample() {
   // Ground truth first: whoever reacts to the robot output can already compare with it.
   truth_pub_.Publish(truth_);
-  if (board_sample) board_pub_.Publish(board_);
+  if (BoardSampleNow()) board_pub_.Publish(board_);
   output_pub_.Publish(output_);
   NotePublished(seq_, MonotonicMicros());
 }
@@ -165,9 +174,7 @@ int SimLoop::RunLockstep() {
   int64_t last_send_us = last_progress_us;
   PublishSample();
   while (sim_->step_count() < total_steps && !StopRequested(stop_)) {
-    // A bounded batch: a stream of commands for other samples (a controller damping on a stale state) must not
-    // keep the loop from resending the sample nobody answered, nor from giving up.
-    if (HandleAvailable(lcm_, 5, 64) < 0) {
+    if (HandleUntilAnswered() < 0) {
       std::fprintf(stderr, "sim_bridge: LCM error\n");
       return 3;
     }
@@ -182,13 +189,23 @@ int SimLoop::RunLockstep() {
                    static_cast<long long>(seq_), options_.lockstep_give_up_s);
       return 4;
     } else if (now - last_send_us > options_.lockstep_resend_ms * 1000) {
-      status_.Increment(c_resends_);  // a late subscriber may have missed it
-      PublishSample();
+      status_.Increment(c_resends_);  // a late subscriber may have missed it, or a message of the loop was lost
+      RepublishSample();
       last_send_us = now;
     }
     PublishStatus(false);
   }
   return 0;
+}
+
+int SimLoop::HandleUntilAnswered() {
+  // A bounded batch: a stream of commands for other samples (a controller damping on a stale state) must not keep
+  // the loop from resending the sample nobody answered, nor from giving up. And no more once the answer is here:
+  // the step is due, and what comes after it is for the next sample.
+  int r = lcm_->handleTimeout(5);
+  for (int handled = 0; r > 0 && !command_for_current_ && ++handled < 64;) r = lcm_->handleTimeout(0);
+  if (r < 0 && errno == EINTR) return 0;  // a signal: the loop looks at its stop flag
+  return r < 0 ? -1 : 0;
 }
 
 int SimLoop::RunRealtime() {

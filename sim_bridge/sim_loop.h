@@ -56,7 +56,14 @@ class SimLoop {
 
  private:
   void OnCommand(const lcm::ReceiveBuffer*, const std::string&, const motor_command_t* msg);
+  // Reads, corrupts and publishes sample seq_ (ground truth, board sensors at board instants, robot output).
   void PublishSample();
+  // Publishes sample seq_ again exactly as PublishSample made it (lockstep resend).
+  void RepublishSample();
+  bool BoardSampleNow() const;  // seq_ is a board instant
+  // Lockstep: handles messages until the current sample's answer is in, at most 64, waiting at most 5 ms for the
+  // first. -1 on an LCM error.
+  int HandleUntilAnswered();
   void ApplyCommandAndStep();
   int RunLockstep();
   int RunRealtime();

@@ -50,10 +50,14 @@ ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, in
   c_unpaired_ = status_.AddCounter("ticks_without_board_of_same_sample");
   c_stale_damping_ = status_.AddCounter("stale_state_damping_commands");
   c_repeated_states_ = status_.AddCounter("robot_states_repeated");
+  c_answers_resent_ = status_.AddCounter("answers_resent");
+  c_operator_on_arrival_ = status_.AddCounter("operator_commands_taken_on_arrival");
+  c_operator_dropped_ = status_.AddCounter("operator_commands_dropped_unheld");
   lcm_->subscribe(state_channel_prefix + channel::kRobotState, &ControllerNode::OnRobotState, this);
   lcm_->subscribe(state_channel_prefix + channel::kBoardState, &ControllerNode::OnBoardState, this);
   state_.q.setZero();
   state_.v.setZero();
+  answer_.sample_seq = answer_.command_seq = -1;
 }
 
 void ControllerNode::OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* msg) {
@@ -63,6 +67,20 @@ void ControllerNode::OnBoardState(const lcm::ReceiveBuffer*, const std::string&,
 }
 
 void ControllerNode::OnOperator(const operator_command_t& command) {
+  // Taken at the first tick at or after the time it carries (HeldOperatorCommands). One whose time has passed is
+  // taken now, on the last tick's clock, as is one stamped beyond the operator timeout (the gate refuses it).
+  if (last_sample_seq_ >= 0) {
+    const bool passed = command.utime <= last_utime_;
+    if (passed || MicrosBetween(last_utime_, command.utime) > config_.ride.operator_timeout * 1e6) {
+      if (passed) status_.Increment(c_operator_on_arrival_);
+      TakeOperator(command);
+      return;
+    }
+  }
+  if (!held_operator_.Hold(command)) status_.Increment(c_operator_dropped_);
+}
+
+void ControllerNode::TakeOperator(const operator_command_t& command) {
   const OperatorVerdict verdict = operator_gate_.Check(command);
   switch (verdict) {
     case OperatorVerdict::kAccepted:
@@ -71,10 +89,6 @@ void ControllerNode::OnOperator(const operator_command_t& command) {
       mode_ = command.mode;
       FromMessage(command, &ride_command_);
       ride_.SetCommand(ride_command_, PathOf(command));
-      return;
-    case OperatorVerdict::kNoClockYet:  // before the first state: judged on its arrival (once, not counted)
-      pending_operator_ = command;
-      have_pending_operator_ = true;
       return;
     case OperatorVerdict::kStale:
     case OperatorVerdict::kFromTheFuture:
@@ -106,18 +120,18 @@ void ControllerNode::OnRobotState(const lcm::ReceiveBuffer*, const std::string&,
   if (last_sample_seq_ >= 0 && msg->sample_seq <= last_sample_seq_ &&
       msg->sample_seq > last_sample_seq_ - kRestartedCountGap) {
     status_.Increment(c_repeated_states_);
+    // The last sample again: the robot side did not get its answer (lost on a loaded machine) and asks anew; it
+    // gets the same answer, not whatever the controller would command by now.
+    if (msg->sample_seq == answer_.sample_seq && answer_.command_seq >= 0) {
+      command_pub_.Publish(answer_);
+      status_.Increment(c_answers_resent_);
+    }
     return;
   }
   if (pairing_.waiting()) {  // the next sample came first: the waiting one's board state is lost
     const board_state_t* board = nullptr;
     const robot_state_t& waiting = pairing_.Take(&board);
     Tick(waiting, board, pairing_.robot_arrival_us());
-  }
-  // The operator's commands are judged against the state's clock from its arrival, not from its tick.
-  operator_gate_.OnStateTime(msg->utime);
-  if (have_pending_operator_) {
-    have_pending_operator_ = false;
-    OnOperator(pending_operator_);
   }
   pairing_.OnRobotState(*msg, now);
   TickIfReady(now);
@@ -139,7 +153,9 @@ void ControllerNode::DampWhileStale(int64_t now_us) {
   if (last_stale_damping_us_ >= 0 && now_us - last_stale_damping_us_ < timing_.stale_damping_period_us) return;
   last_stale_damping_us_ = now_us;
   status_.Increment(c_stale_damping_);
-  PublishDamping(last_sample_seq_, last_utime_, idle);
+  // It answers no sample (seq -1): a lockstep simulator must not take it for the answer to the last one, whose
+  // real answer went out before it (if that one was lost, the simulator asks again).
+  PublishDamping(-1, last_utime_, idle);
   SetState(process_status_t::STATE_STALE_INPUT, ToString(idle));
 }
 
@@ -168,6 +184,10 @@ void ControllerNode::Tick(const robot_state_t& measured, const board_state_t* bo
   last_stale_damping_us_ = -1;
   last_sample_seq_ = s.sample_seq;
   last_utime_ = s.utime;
+  // The operator's commands due at this sample, judged on its clock.
+  operator_gate_.OnStateTime(s.utime);
+  held_operator_.TakeDue(s.utime, config_.ride.operator_timeout * 1e6,
+                         [this](const operator_command_t& c) { TakeOperator(c); });
   const bool expired = operator_gate_.Expired();
   if (expired && !operator_expired_) status_.Increment(c_operator_expired_);  // the ride planner stops riding
   operator_expired_ = expired;
@@ -175,6 +195,7 @@ void ControllerNode::Tick(const robot_state_t& measured, const board_state_t* bo
   if (verdict != SafetyVerdict::kOk || mode_ == operator_command_t::MODE_DAMPING ||
       mode_ == operator_command_t::MODE_IDLE) {
     PublishDamping(s.sample_seq, s.utime, verdict);
+    answer_ = command_;
     return;
   }
   ref_.board_heading = board_.theta;
@@ -196,6 +217,7 @@ void ControllerNode::Tick(const robot_state_t& measured, const board_state_t* bo
   command_.command_seq = command_seq_++;
   ToTorqueCommand(out_.torque, config_.safety.damping_gain, &command_);
   command_pub_.Publish(command_);
+  answer_ = command_;
   SetState(process_status_t::STATE_OK, "balancing");
 
   const int64_t tick_us = MonotonicMicros() - start;

@@ -11,9 +11,9 @@ double WallSeconds() { return 1e-6 * static_cast<double>(MonotonicMicros()); }
 }  // namespace
 
 EstimatorLoop::EstimatorLoop(lcm::LCM* lcm, const EstimatorConfig& config, const LegKinematics& kinematics,
-                             const std::string& input_channel_prefix)
+                             const std::string& input_channel_prefix, int board_every)
     : lcm_(lcm),
-      pipeline_(config, kinematics),
+      pipeline_(config, kinematics, board_every),
       status_(lcm, "estimator"),
       robot_publisher_(lcm, channel::kRobotState),
       board_publisher_(lcm, channel::kBoardState) {
@@ -31,6 +31,8 @@ EstimatorLoop::EstimatorLoop(lcm::LCM* lcm, const EstimatorConfig& config, const
   counter_.non_finite_outputs = status_.AddCounter("non_finite_outputs");
   counter_.imu_frozen = status_.AddCounter("imu_frozen_detections");
   counter_.imu_frozen_utime = status_.AddCounter("imu_frozen_detected_utime");
+  counter_.waited_for_board = status_.AddCounter("robot_samples_waited_for_board");
+  counter_.without_board = status_.AddCounter("robot_samples_without_their_board_sample");
   status_.SetState(process_status_t::STATE_STALE_INPUT, "no robot sample yet");
   lcm_->subscribe(input_channel_prefix + channel::kRobotOutput, &EstimatorLoop::OnRobotOutput, this);
   lcm_->subscribe(input_channel_prefix + channel::kBoardSensors, &EstimatorLoop::OnBoardSensors, this);
@@ -52,11 +54,15 @@ int EstimatorLoop::Run(const volatile std::sig_atomic_t* stop) {
 }
 
 void EstimatorLoop::OnBoardSensors(const lcm::ReceiveBuffer* buffer, const std::string&) {
-  pipeline_.OnBoardBytes(buffer->data, static_cast<int>(buffer->data_size), WallSeconds());
+  // A robot sample that waited for this board sample is estimated now.
+  if (pipeline_.OnBoardBytes(buffer->data, static_cast<int>(buffer->data_size), WallSeconds())) PublishEstimate();
 }
 
 void EstimatorLoop::OnRobotOutput(const lcm::ReceiveBuffer* buffer, const std::string&) {
-  if (!pipeline_.OnRobotBytes(buffer->data, static_cast<int>(buffer->data_size), WallSeconds())) return;
+  if (pipeline_.OnRobotBytes(buffer->data, static_cast<int>(buffer->data_size), WallSeconds())) PublishEstimate();
+}
+
+void EstimatorLoop::PublishEstimate() {
   // The board state first: when its robot state (which the controller ticks on) arrives, the board state of the
   // same sample is already there, whatever the transport and however this process is scheduled between the two.
   if (board_publisher_.Publish(pipeline_.board_out()) < 0) ++publish_errors_;
@@ -83,6 +89,8 @@ void EstimatorLoop::UpdateStatus(int64_t now_us) {
   status_.Set(counter_.non_finite_outputs, c.non_finite_outputs + pipeline_.non_finite_outputs());
   status_.Set(counter_.imu_frozen, health.imu().detections());
   status_.Set(counter_.imu_frozen_utime, health.imu().last_detection_utime());
+  status_.Set(counter_.waited_for_board, pipeline_.waited_for_board());
+  status_.Set(counter_.without_board, pipeline_.without_their_board_sample());
   const HealthReport report =
       health.Assess(1e-6 * static_cast<double>(now_us), pipeline_.estimator().Healthy(), c.filter_resets);
   status_.SetState(static_cast<int8_t>(report.state), report.detail.c_str());

@@ -234,7 +234,7 @@ TEST_F(ControllerNodeTest, StaleStateIsAnsweredWithDampingCommands) {
   for (size_t i = 1; i < commands.size(); ++i) {
     const motor_command_t& c = commands[i].second;
     EXPECT_EQ(c.mode, +motor_command_t::MODE_DAMPING);
-    EXPECT_EQ(c.sample_seq, 7);  // the last sample it had: an answer the lockstep simulator takes for a repeat
+    EXPECT_EQ(c.sample_seq, -1);  // answers no sample: a lockstep simulator never takes it for sample 7's answer
     for (int k = 0; k < kNumMotors; ++k) {
       EXPECT_EQ(c.torque[k], 0.0);
       EXPECT_EQ(c.damping[k], config_.safety.damping_gain);
@@ -253,7 +253,8 @@ TEST_F(ControllerNodeTest, StaleStateIsAnsweredWithDampingCommands) {
 
 // A lockstep simulator resends a sample nobody answered within 200 ms, and the estimator restamps its estimate for
 // it: the controller must not tick that sample twice (its ride planner would step once more than the simulation,
-// and the run would depend on the machine's speed). A count far behind is a restarted robot side: ticked.
+// and the run would depend on the machine's speed), but answers the last one again with the same command (its
+// answer may be what was lost). A count far behind is a restarted robot side: ticked.
 TEST_F(ControllerNodeTest, ASampleIsTickedOnceHoweverOftenItComes) {
   ASSERT_TRUE(lcm_.good() && probe_.good());
   std::vector<motor_command_t> commands;
@@ -267,11 +268,16 @@ TEST_F(ControllerNodeTest, ASampleIsTickedOnceHoweverOftenItComes) {
     probe_.publish(channel::kRobotState, &robot);
   }
   RunNode(&node);
-  std::vector<int64_t> answered;
+  std::vector<motor_command_t> torque;
   for (const auto& c : commands)
-    if (c.mode == motor_command_t::MODE_TORQUE) answered.push_back(c.sample_seq);
-  EXPECT_EQ(answered, (std::vector<int64_t>{5000, 5001, 10}));
+    if (c.mode == motor_command_t::MODE_TORQUE) torque.push_back(c);
+  std::vector<int64_t> answered;
+  for (const auto& c : torque) answered.push_back(c.sample_seq);
+  ASSERT_EQ(answered, (std::vector<int64_t>{5000, 5001, 5001, 10}));
+  EXPECT_EQ(torque[2].command_seq, torque[1].command_seq) << "sample 5001 ticked again, not answered again";
+  for (int k = 0; k < kNumMotors; ++k) EXPECT_EQ(torque[2].torque[k], torque[1].torque[k]);
   EXPECT_EQ(Counter("robot_states_repeated"), 2);
+  EXPECT_EQ(Counter("answers_resent"), 1);  // the older one (5000) is not the last answer: not answered
 }
 
 }  // namespace

@@ -26,8 +26,10 @@ bool MissionPlayer::OnBoard(const board_state_t& board, operator_command_t* comm
   if (slot == last_slot_) return false;
   last_slot_ = slot;
   *command = CommandAt(time_s_);
-  // The controller judges a command's age by the state's message time: it carries the board's, not the spec's.
-  command->utime = board.utime;
+  // The controller judges a command's age by the state's message time and takes it at the time it carries: the
+  // board's, a lead ahead, so that it is there before that sample is ticked (in lockstep, whatever the load: the
+  // sample's time, not this message's arrival, decides when it takes effect).
+  command->utime = board.utime + kLeadUs;
   return true;
 }
 

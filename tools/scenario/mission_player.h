@@ -18,6 +18,9 @@ namespace csb::scenario {
 class MissionPlayer {
  public:
   static constexpr int64_t kPeriodUs = 20000;  // 50 Hz
+  // A command computed on the board state at time t is stamped t + kLeadUs: the controller takes it at the first
+  // state at or after that time (40 samples on, far more than a loaded machine takes to deliver it).
+  static constexpr int64_t kLeadUs = 20000;
 
   // time_origin_us: message time of the spec's t = 0; < 0: the first board state's time (a stack already running).
   MissionPlayer(const ScenarioSpec& spec, int64_t time_origin_us);

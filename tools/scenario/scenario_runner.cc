@@ -219,6 +219,8 @@ std::vector<RunProcess> StartHelpers(const ScenarioSpec& spec, const RunnerOptio
   }
   std::vector<std::string> est = {o.build_dir + "/estimator/estimator", "--lcm-url", o.lcm_url};
   if (o.from_truth) est.push_back("--from-truth");
+  // sim_bridge samples the board with every second robot sample: the estimator pairs them by seq.
+  if (!o.from_truth) est.insert(est.end(), {"--board-every", "2"});
   // The estimator dead-reckons the board from where sim_bridge puts it.
   if (HasStartPose(spec) && !o.from_truth) est.insert(est.end(), {"--initial-pose", StartPose(spec)});
   if (faults) est.insert(est.end(), {"--input-channel-prefix", "FAULT_"});

@@ -21,6 +21,7 @@
 
 #include "csb/controller/balance_controller.h"
 #include "csb/controller/controller_config.h"
+#include "csb/controller/held_operator_commands.h"
 #include "csb/controller/lcm_adapters.h"
 #include "csb/controller/operator_command_gate.h"
 #include "csb/controller/ride_planner.h"
@@ -50,6 +51,8 @@ class ControllerNode {
   void OnRobotState(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* msg);
   void OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* msg);
   void OnOperator(const operator_command_t& command);
+  // The gate's verdict on an operator command at the current tick's clock; an accepted one takes effect.
+  void TakeOperator(const operator_command_t& command);
   // Ticks the waiting robot state once its board state is there (or known lost).
   void TickIfReady(int64_t now_us);
   void Tick(const robot_state_t& state, const board_state_t* board, int64_t received_us);
@@ -74,15 +77,15 @@ class ControllerNode {
   // Operator commands refused: in total, and by reason.
   int c_bad_operator_, c_undecodable_operator_, c_invalid_operator_, c_stale_operator_, c_reordered_operator_;
   int c_operator_expired_;  // times the last command taken outlived the timeout
-  int c_paired_, c_unpaired_, c_stale_damping_, c_repeated_states_;
+  int c_paired_, c_unpaired_, c_stale_damping_, c_repeated_states_, c_answers_resent_;
+  int c_operator_on_arrival_, c_operator_dropped_;  // operator commands taken when they came; dropped unheld
 
   int8_t mode_;
   NodeTiming timing_;
   SamplePairing pairing_;
   StatePredictor predictor_;  // the state carried over the delay before the solve
   int64_t last_stale_damping_us_ = -1;
-  operator_command_t pending_operator_{};  // arrived before the first state
-  bool have_pending_operator_ = false;
+  HeldOperatorCommands held_operator_;  // operator commands waiting for their time
   bool operator_expired_ = false;
   BalanceState state_;
   BoardState board_;
@@ -90,6 +93,7 @@ class ControllerNode {
   BalanceReference ref_;
   BalanceOutput out_;
   motor_command_t command_{};
+  motor_command_t answer_{};  // the last tick's command, sent again when its sample comes again
   controller_debug_t debug_{};
   int64_t command_seq_ = 0;
   int64_t last_sample_seq_ = -1, last_utime_ = 0;

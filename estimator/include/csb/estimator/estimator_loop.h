@@ -20,9 +20,9 @@ namespace csb::estimator {
 class EstimatorLoop {
  public:
   // input_channel_prefix is put before the robot output and board sensor channel names (a fault-injection proxy
-  // in between republishes them so); empty in normal use.
+  // in between republishes them so); empty in normal use. board_every: see SamplePipeline (0 on the robot).
   EstimatorLoop(lcm::LCM* lcm, const EstimatorConfig& config, const LegKinematics& kinematics,
-                const std::string& input_channel_prefix = "");
+                const std::string& input_channel_prefix = "", int board_every = 0);
   // Runs until *stop becomes non-zero (a signal handler sets it). Returns 0, or 1 on an LCM error.
   int Run(const volatile std::sig_atomic_t* stop);
 
@@ -30,6 +30,7 @@ class EstimatorLoop {
   void OnRobotOutput(const lcm::ReceiveBuffer* buffer, const std::string& channel);
   void OnBoardSensors(const lcm::ReceiveBuffer* buffer, const std::string& channel);
   void UpdateStatus(int64_t now_us);
+  void PublishEstimate();
 
   lcm::LCM* lcm_;
   SamplePipeline pipeline_;
@@ -41,7 +42,7 @@ class EstimatorLoop {
   struct CounterIndex {
     int robot_samples, board_samples, malformed_robot, malformed_board, reordered_robot, reordered_board,
         rejected_measurements, filter_resets, kinematic_updates_skipped, decode_errors, publish_errors,
-        non_finite_outputs, imu_frozen, imu_frozen_utime;
+        non_finite_outputs, imu_frozen, imu_frozen_utime, waited_for_board, without_board;
   } counter_;
 };
 

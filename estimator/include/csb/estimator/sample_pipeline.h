@@ -2,6 +2,15 @@
 // sensor message in, the robot and board state messages out. Decodes into preallocated messages, runs the
 // StateEstimator and the health monitor, checks the outputs before they may be published. No allocation per
 // sample. EstimatorLoop wires it to LCM; tests drive it directly.
+//
+// Pairing by sample. On the robot the board's node has its own clock: each sample is taken as it comes. A
+// simulator samples the board at robot samples instead (sim_bridge: every second one, with the robot sample's seq)
+// and publishes the two on different channels, which a transport with one socket per channel (mpudpm) may deliver
+// in either order. With `board_every` = N > 0 a robot sample whose seq is a multiple of N waits for the board
+// sample of the same seq, so that the estimate never depends on which came first. It waits until that board
+// sample comes, or a newer message shows it lost (then the robot sample is estimated without it and not
+// published: its answer would be late), or the robot sample has come three times (the simulator resent it twice
+// without the board sample: estimated without it and published). All counted.
 #pragma once
 
 #include <cstdint>
@@ -18,11 +27,15 @@ namespace csb::estimator {
 
 class SamplePipeline {
  public:
-  SamplePipeline(const EstimatorConfig& config, const LegKinematics& kinematics);
+  // board_every: 0, the board sampled on its own clock (the robot); N > 0, a board sample comes with every robot
+  // sample whose seq is a multiple of N and carries that seq (a simulator).
+  SamplePipeline(const EstimatorConfig& config, const LegKinematics& kinematics, int board_every = 0);
 
   // wall_s: the receiving clock in seconds, for the health monitor's staleness. An undecodable message is counted.
-  void OnBoardBytes(const void* data, int size, double wall_s);
-  // True when robot_out() and board_out() hold the estimate for this sample, finite, to be published.
+  // True when robot_out() and board_out() hold the estimate of a robot sample that waited for this board sample.
+  bool OnBoardBytes(const void* data, int size, double wall_s);
+  // True when robot_out() and board_out() hold the estimate for this sample, finite, to be published; false when
+  // it waits for its board sample (or is not publishable).
   bool OnRobotBytes(const void* data, int size, double wall_s);
 
   const robot_state_t& robot_out() const { return robot_out_; }
@@ -31,11 +44,20 @@ class SamplePipeline {
   HealthMonitor& health() { return health_; }
   int64_t decode_errors() const { return decode_errors_; }
   int64_t non_finite_outputs() const { return non_finite_outputs_; }
+  // Robot samples that waited for their board sample (board_every > 0), and those estimated without it.
+  int64_t waited_for_board() const { return waited_for_board_; }
+  int64_t without_their_board_sample() const { return without_board_; }
 
  private:
+  // Estimates robot_msg_; true when the outputs are ready to publish.
+  bool EstimateRobotSample(double wall_s);
+  bool ExpectsBoardSample(const robot_output_t& m) const;
+
   StateEstimator estimator_;
   HealthMonitor health_;
-  robot_output_t robot_msg_{};
+  int board_every_;
+  robot_output_t robot_msg_{};     // the robot sample being estimated, or the one waiting
+  robot_output_t incoming_msg_{};  // a robot sample just decoded
   board_sensors_t board_msg_{};
   RobotSample robot_sample_;
   BoardSample board_sample_;
@@ -43,8 +65,12 @@ class SamplePipeline {
   BoardState board_state_;
   robot_state_t robot_out_{};
   board_state_t board_out_{};
+  bool waiting_ = false;      // robot_msg_ waits for its board sample
+  int times_seen_ = 0;        // how often the waiting robot sample came
+  int64_t newest_board_seq_ = -1;
   int64_t decode_errors_ = 0;
   int64_t non_finite_outputs_ = 0;
+  int64_t waited_for_board_ = 0, without_board_ = 0;
 };
 
 }  // namespace csb::estimator
