@@ -69,3 +69,9 @@ if(NOT CSB_SANITIZE)
     LIBS csb_controller csb_sim_bridge csb_estimator_lcm INCLUDES ${CMAKE_SOURCE_DIR}/tests/support DEFINES ${controller_tick_defines}
     PREFIX system.)
 endif()
+
+# Lockstep runs bit-identical over udpm on a quiet machine and over mpudpm under CPU load (two 2 s velocity runs).
+csb_add_gtest(test_lockstep_determinism SOURCES test_lockstep_determinism.cc LIBS csb_process yaml-cpp
+  DEFINES CSB_SCENARIO="$<TARGET_FILE:scenario>" DEPENDS scenario
+  NETNS NAME system.determinism.TruthIsBitIdenticalUnderLoadAndOverOneSocketPerChannel
+  FILTER_PREFIX LockstepDeterminism. PROPERTIES TIMEOUT 300)

@@ -43,10 +43,6 @@ csb_tools_test(tools.sweep_slurm "test_sweep_slurm.SweepThroughSlurmTest.test_th
 csb_tools_test(tools.sweep_slurm.TablesMatchALocalRun
                test_sweep_slurm.SweepThroughSlurmTest.test_tables_match_a_local_run_of_the_same_runs)
 set_tests_properties(tools.sweep_slurm tools.sweep_slurm.TablesMatchALocalRun PROPERTIES RUN_SERIAL TRUE)
-# The tables of the Slurm sweep and of the local sweep match only when lockstep runs are bit-identical run to run,
-# which they are not yet: in 3 of 4 runs of this test here one of the 4 stand runs differed in
-# pelvis_height_error_max by about 0.1 mm (0.02203 vs 0.02214 m, 0.02167 vs 0.02181 m), every other column equal
-# (a wall-clock wait somewhere in the stack). Kept at its target and not run; to run it,
-# remove the DISABLED property below and `ctest -R tools.sweep_slurm.TablesMatchALocalRun`.
-set_tests_properties(tools.sweep_slurm.TablesMatchALocalRun PROPERTIES DISABLED TRUE)
+# The tables of the Slurm sweep and of the local sweep match because lockstep runs are bit-identical run to run
+# (docs/realtime.md, "Lockstep determinism").
 csb_tools_test(tools.render test_render NETNS)

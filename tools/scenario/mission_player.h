@@ -19,8 +19,10 @@ class MissionPlayer {
  public:
   static constexpr int64_t kPeriodUs = 20000;  // 50 Hz
   // A command computed on the board state at time t is stamped t + kLeadUs: the controller takes it at the first
-  // state at or after that time (40 samples on, far more than a loaded machine takes to deliver it).
-  static constexpr int64_t kLeadUs = 20000;
+  // state at or after that time. 100 samples on: in lockstep the runner would have to fall that far behind the
+  // simulation for the command to come late (with 20 ms, 1 run in about 16 of a sweep of parallel runs did,
+  // operator_commands_taken_on_arrival); for a person's commands 50 ms is no delay.
+  static constexpr int64_t kLeadUs = 50000;
 
   // time_origin_us: message time of the spec's t = 0; < 0: the first board state's time (a stack already running).
   MissionPlayer(const ScenarioSpec& spec, int64_t time_origin_us);

@@ -80,7 +80,8 @@ void MetricsAccumulator::OnTruth(const ground_truth_t& t) {
   DetectFall(t);
   ContactsAt(t.utime).OnTruth(t);
   if (t.utime < next_sample_us_) return;
-  next_sample_us_ = t.utime + kSamplePeriodUs;
+  // The grid is of simulated time from the first sample: a lost message does not shift every later row.
+  while (next_sample_us_ <= t.utime) next_sample_us_ += kSamplePeriodUs;
   Sample(t);
 }
 

@@ -241,6 +241,19 @@ void PrintProgress(const ScenarioSpec& spec, const Operator& op) {
                t.board_planar[1], t.pelvis_position[2]);
 }
 
+// Every process of the run (and the runner) reads LCM with a receive buffer of 4 MB instead of the kernel's
+// default 208 kB (about 60 ground-truth messages, 10 lockstep steps): lockstep does not wait for the runner, and
+// on a loaded machine a runner that lost ground truth reported other peaks and another sample grid than a run it
+// saw whole (a sweep's tables then differed from a local run of the same runs); a lost message in the loop costs a
+// 200 ms resend.
+RunnerOptions WithLargeReceiveBuffers(RunnerOptions o) {
+  constexpr const char* kOption = "recv_buf_size=4194304";
+  const bool udp = o.lcm_url.rfind("udpm://", 0) == 0 || o.lcm_url.rfind("mpudpm://", 0) == 0;
+  if (!udp || o.lcm_url.find("recv_buf_size=") != std::string::npos) return o;
+  o.lcm_url += (o.lcm_url.find('?') == std::string::npos ? "?" : "&") + std::string(kOption);
+  return o;
+}
+
 void DrawFigures(const RunnerOptions& o) {
   if (o.plot_script.empty() || access(o.plot_script.c_str(), R_OK) != 0) return;
   const std::string cmd = "'" + o.plot_script + "' '" + o.out_dir + "' > '" + o.out_dir + "/plot.log' 2>&1";
@@ -249,7 +262,8 @@ void DrawFigures(const RunnerOptions& o) {
 
 }  // namespace
 
-RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& o, RunMetrics* out) {
+RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, RunMetrics* out) {
+  const RunnerOptions o = WithLargeReceiveBuffers(options);
   std::string error;
   if (!PrepareReportDirectory(o.out_dir, o.overwrite, &error)) {
     std::fprintf(stderr, "scenario: %s\n", error.c_str());
