@@ -37,3 +37,7 @@ csb_add_gtest(test_controller_node SOURCES test_controller_node.cc LIBS csb_cont
 # The riding gaits and outer loops (controller.ride.*), with the shipped settings.
 csb_add_gtest(test_ride_planner SOURCES test_ride_planner.cc test_cycle_average.cc test_fitted_snakeboard_parameters.cc
   LIBS csb_controller DEFINES ${controller_config_defines} PREFIX controller.ride.)
+
+# Operator commands held until the message time they carry.
+csb_add_gtest(test_held_operator_commands SOURCES test_held_operator_commands.cc LIBS csb_controller
+  PREFIX controller.)

@@ -35,3 +35,7 @@ if(NOT CSB_SANITIZE)
     LIBS csb_estimator_cassie csb_estimator_lcm INCLUDES ${CMAKE_SOURCE_DIR}/tests/support
     DEFINES CSB_ESTIMATOR_CONFIG_PATH="${CSB_ESTIMATOR_CONFIG}" PREFIX estimator.)
 endif()
+
+# The pairing of a simulator's board samples with the robot samples of the same seq (SamplePipeline, board_every).
+csb_add_gtest(test_sample_pipeline SOURCES test_sample_pipeline.cc LIBS csb_estimator_cassie csb_estimator_lcm
+  DEFINES CSB_ESTIMATOR_CONFIG_PATH="${CSB_ESTIMATOR_CONFIG}" PREFIX estimator.)

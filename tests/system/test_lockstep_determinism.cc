@@ -123,6 +123,9 @@ TEST(LockstepDeterminism, TruthIsBitIdenticalUnderLoadAndOverOneSocketPerChannel
   for (const char* figure : {"pelvis_height_error_max", "board_displacement_max", "lateral_drift_max"})
     EXPECT_EQ(loaded.metrics[figure].as<std::string>(), quiet.metrics[figure].as<std::string>()) << figure;
   EXPECT_EQ(loaded.metrics["simulated_steps"].as<int>(), 4000);
+  // The runner saw every sample's truth (a lost one would shift its peaks, not the simulation).
+  EXPECT_GE(quiet.metrics["truth_samples"].as<int>(), 4001);
+  EXPECT_GE(loaded.metrics["truth_samples"].as<int>(), 4001);
   EXPECT_FALSE(loaded.metrics["fell"].as<bool>());
   ExpectNothingTakenOnArrival(quiet.metrics, "udpm, quiet");
   ExpectNothingTakenOnArrival(loaded.metrics, "mpudpm, loaded");
