@@ -63,7 +63,7 @@ ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, in
 void ControllerNode::OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* msg) {
   if (!std::isfinite(msg->theta) || !std::isfinite(msg->psi) || !std::isfinite(msg->thetad)) return;
   pairing_.OnBoardState(*msg);
-  TickIfReady(MonotonicMicros());
+  TickIfReady(MonotonicMicros(), false);
 }
 
 void ControllerNode::OnOperator(const operator_command_t& command) {
@@ -109,12 +109,8 @@ void ControllerNode::OnRobotState(const lcm::ReceiveBuffer*, const std::string&,
   // A sample already ticked (a lockstep simulator resends a sample nobody answered in time, and the estimator
   // restamps its last estimate for it) is not ticked again: the ride planner's filters would take one step more
   // than the simulation did. Far older means the robot side restarted its count, which starts afresh.
-  if (pairing_.waiting() && msg->sample_seq == pairing_.waiting_seq()) {
-    // The waiting sample again: nobody got its answer, and its board state is not coming; it is ticked now.
+  if (pairing_.Queued(msg->sample_seq)) {  // waiting for its board state already: the wait goes on
     status_.Increment(c_repeated_states_);
-    const board_state_t* board = nullptr;
-    const robot_state_t& waiting = pairing_.Take(&board);
-    Tick(waiting, board, pairing_.robot_arrival_us());
     return;
   }
   if (last_sample_seq_ >= 0 && msg->sample_seq <= last_sample_seq_ &&
@@ -128,20 +124,19 @@ void ControllerNode::OnRobotState(const lcm::ReceiveBuffer*, const std::string&,
     }
     return;
   }
-  if (pairing_.waiting()) {  // the next sample came first: the waiting one's board state is lost
-    const board_state_t* board = nullptr;
-    const robot_state_t& waiting = pairing_.Take(&board);
-    Tick(waiting, board, pairing_.robot_arrival_us());
-  }
-  pairing_.OnRobotState(*msg, now);
-  TickIfReady(now);
+  // Queued behind any still waiting for their board states (a full queue ticks its oldest first).
+  while (!pairing_.OnRobotState(*msg, now)) TickOldest();
+  TickIfReady(now, false);
 }
 
-void ControllerNode::TickIfReady(int64_t now_us) {
-  if (!pairing_.Ready(now_us)) return;
+void ControllerNode::TickOldest() {
   const board_state_t* board = nullptr;
   const robot_state_t& state = pairing_.Take(&board);
   Tick(state, board, pairing_.robot_arrival_us());
+}
+
+void ControllerNode::TickIfReady(int64_t now_us, bool clock_may_end_wait) {
+  while (pairing_.Ready(now_us, clock_may_end_wait)) TickOldest();
 }
 
 void ControllerNode::SetState(int8_t state, const char* detail) { status_.SetState(state, detail); }
@@ -244,7 +239,7 @@ int ControllerNode::Run(double duration_s, const volatile std::sig_atomic_t* sto
       return 3;
     }
     const int64_t now = MonotonicMicros();
-    TickIfReady(now);
+    TickIfReady(now, true);  // everything delivered is handled: only now may the clock end a wait
     DampWhileStale(now);
     status_.Set(c_undecodable_operator_, operator_sub_.dropped());
     status_.MaybePublish(now);

@@ -1,36 +1,80 @@
 #include "csb/controller/sample_pairing.h"
 
 namespace csb::controller {
+namespace {
 
-void SamplePairing::OnRobotState(const robot_state_t& state, int64_t now_us) {
-  if (waiting_) ++unpaired_;  // not taken before the next one: replaced, its tick skipped
-  robot_ = state;
-  robot_arrival_us_ = now_us;
-  waiting_ = true;
+int SlotOf(int64_t seq) {
+  const int64_t m = seq % SamplePairing::kCapacity;
+  return static_cast<int>(m < 0 ? m + SamplePairing::kCapacity : m);
+}
+
+}  // namespace
+
+bool SamplePairing::OnRobotState(const robot_state_t& state, int64_t now_us) {
+  if (count_ == kCapacity) return false;
+  Waiting& w = robots_[(head_ + count_) % kCapacity];
+  w.state = state;
+  w.arrival_us = now_us;
+  ++count_;
+  return true;
 }
 
 void SamplePairing::OnBoardState(const board_state_t& state) {
-  if (have_board_ && state.sample_seq <= board_.sample_seq) return;  // older or repeated: the newer one stays
-  board_ = state;
-  have_board_ = board_expected_ = true;
+  const int slot = SlotOf(state.sample_seq);
+  // Kept unless a newer one holds the slot already (an older or repeated message changes nothing).
+  if (!have_board_[slot] || state.sample_seq > boards_[slot].sample_seq) {
+    boards_[slot] = state;
+    have_board_[slot] = true;
+  }
+  if (!have_newest_ || state.sample_seq > newest_board_.sample_seq) newest_board_ = state;
+  have_newest_ = board_expected_ = true;
 }
 
-bool SamplePairing::Ready(int64_t now_us) const {
-  if (!waiting_) return false;
-  if (!board_expected_ || (have_board_ && board_.sample_seq >= robot_.sample_seq)) return true;
-  return now_us - robot_arrival_us_ >= board_wait_us_;
+const board_state_t* SamplePairing::BoardOf(int64_t seq) const {
+  const int slot = SlotOf(seq);
+  return have_board_[slot] && boards_[slot].sample_seq == seq ? &boards_[slot] : nullptr;
+}
+
+const board_state_t* SamplePairing::NewestBefore(int64_t seq) const {
+  const board_state_t* best = nullptr;
+  for (int i = 0; i < kCapacity; ++i)
+    if (have_board_[i] && boards_[i].sample_seq < seq && (!best || boards_[i].sample_seq > best->sample_seq))
+      best = &boards_[i];
+  // Older than every one kept: the newest there is (an old message, or a restarted count).
+  if (!best && have_newest_) best = &newest_board_;
+  return best;
+}
+
+bool SamplePairing::Ready(int64_t now_us, bool clock_may_end_wait) const {
+  if (count_ == 0) return false;
+  const Waiting& w = Front();
+  if (count_ == kCapacity || !board_expected_ || BoardOf(w.state.sample_seq)) return true;
+  if (have_newest_ && newest_board_.sample_seq > w.state.sample_seq) return true;
+  return clock_may_end_wait && now_us - w.arrival_us >= board_wait_us_;
+}
+
+bool SamplePairing::Queued(int64_t seq) const {
+  for (int i = 0; i < count_; ++i)
+    if (robots_[(head_ + i) % kCapacity].state.sample_seq == seq) return true;
+  return false;
 }
 
 const robot_state_t& SamplePairing::Take(const board_state_t** board) {
-  waiting_ = false;
-  if (have_board_ && board_.sample_seq == robot_.sample_seq) {
+  const Waiting& w = Front();
+  taken_ = w.state;
+  taken_arrival_us_ = w.arrival_us;
+  head_ = (head_ + 1) % kCapacity;
+  --count_;
+  const board_state_t* same = BoardOf(taken_.sample_seq);
+  if (same) {
     ++paired_;
+    *board = same;
   } else {
     ++unpaired_;
-    if (!have_board_) board_expected_ = false;  // the wait ran out without any board state: a robot without one
+    if (!have_newest_) board_expected_ = false;  // the wait ran out without any board state: a robot without one
+    *board = NewestBefore(taken_.sample_seq);
   }
-  *board = have_board_ ? &board_ : nullptr;
-  return robot_;
+  return taken_;
 }
 
 }  // namespace csb::controller

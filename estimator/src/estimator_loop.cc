@@ -54,12 +54,18 @@ int EstimatorLoop::Run(const volatile std::sig_atomic_t* stop) {
 }
 
 void EstimatorLoop::OnBoardSensors(const lcm::ReceiveBuffer* buffer, const std::string&) {
-  // A robot sample that waited for this board sample is estimated now.
-  if (pipeline_.OnBoardBytes(buffer->data, static_cast<int>(buffer->data_size), WallSeconds())) PublishEstimate();
+  // Robot samples that waited for this board sample are estimated now, in order.
+  const double wall = WallSeconds();
+  for (bool ready = pipeline_.OnBoardBytes(buffer->data, static_cast<int>(buffer->data_size), wall); ready;
+       ready = pipeline_.NextEstimate(wall))
+    PublishEstimate();
 }
 
 void EstimatorLoop::OnRobotOutput(const lcm::ReceiveBuffer* buffer, const std::string&) {
-  if (pipeline_.OnRobotBytes(buffer->data, static_cast<int>(buffer->data_size), WallSeconds())) PublishEstimate();
+  const double wall = WallSeconds();
+  for (bool ready = pipeline_.OnRobotBytes(buffer->data, static_cast<int>(buffer->data_size), wall); ready;
+       ready = pipeline_.NextEstimate(wall))
+    PublishEstimate();
 }
 
 void EstimatorLoop::PublishEstimate() {

@@ -16,25 +16,23 @@ SamplePipeline::SamplePipeline(const EstimatorConfig& config, const LegKinematic
     : estimator_(config, kinematics), health_(config.stale_timeout), board_every_(board_every) {}
 
 bool SamplePipeline::OnBoardBytes(const void* data, int size, double wall_s) {
-  if (board_msg_.decode(data, 0, size) < 0) {
+  if (incoming_board_.decode(data, 0, size) < 0) {
     ++decode_errors_;
     return false;
   }
-  // A board sample newer than the waiting robot sample: that one's own is lost; it goes first, unpublished (the
-  // robot side has moved on).
-  if (waiting_ && board_msg_.seq > robot_msg_.seq) {
-    waiting_ = false;
-    ++without_board_;
-    EstimateRobotSample(wall_s);
+  if (board_every_ <= 0) {  // the board's own clock: taken as it comes
+    board_msg_ = incoming_board_;
+    ApplyBoardSample(wall_s);
+    return false;
   }
-  FromMessage(board_msg_, &board_sample_);
-  const int64_t accepted_before = estimator_.counters().board_samples;
-  estimator_.OnBoardSample(board_sample_);
-  if (estimator_.counters().board_samples > accepted_before) health_.OnBoardSample(board_sample_.utime, wall_s);
-  if (board_msg_.seq > newest_board_seq_) newest_board_seq_ = board_msg_.seq;
-  if (!waiting_ || board_msg_.seq != robot_msg_.seq) return false;
-  waiting_ = false;
-  return EstimateRobotSample(wall_s);
+  if (board_count_ == kQueue) {  // robot samples stopped while board samples go on: the oldest is taken now
+    board_msg_ = boards_[board_head_];
+    board_head_ = (board_head_ + 1) % kQueue, --board_count_;
+    ApplyBoardSample(wall_s);
+  }
+  boards_[(board_head_ + board_count_) % kQueue] = incoming_board_;
+  ++board_count_;
+  return NextEstimate(wall_s);
 }
 
 bool SamplePipeline::OnRobotBytes(const void* data, int size, double wall_s) {
@@ -42,27 +40,75 @@ bool SamplePipeline::OnRobotBytes(const void* data, int size, double wall_s) {
     ++decode_errors_;
     return false;
   }
-  if (waiting_) {
-    if (incoming_msg_.seq == robot_msg_.seq) {  // the waiting sample again (a resend): its board sample follows
-      if (++times_seen_ < kTimesSeenWithoutBoard) return false;
-      waiting_ = false;
-      ++without_board_;
-      return EstimateRobotSample(wall_s);
+  if (board_every_ <= 0) {
+    robot_msg_ = incoming_msg_;
+    return EstimateRobotSample(wall_s);
+  }
+  QueueRobotSample();
+  return NextEstimate(wall_s);
+}
+
+void SamplePipeline::QueueRobotSample() {
+  if (robot_count_ > 0 && incoming_msg_.seq == robots_[robot_head_].seq) {  // the waiting one again (a resend)
+    if (++times_seen_ >= kTimesSeenWithoutBoard) give_up_front_ = true;
+    return;
+  }
+  // Resent while waiting behind another (queued already), or estimated already while others wait: taken once.
+  if (QueuedSeq(incoming_msg_.seq) || (robot_count_ > 0 && incoming_msg_.seq <= last_estimated_seq_)) return;
+  if (robot_count_ == 0) times_seen_ = 1, give_up_front_ = false;
+  if (robot_count_ == kQueue) give_up_front_ = true;  // 16 behind the oldest: its board sample is not coming
+  if (robot_count_ == kQueue) return;  // taken once the oldest has gone: the simulator resends it
+  robots_[(robot_head_ + robot_count_) % kQueue] = incoming_msg_;
+  ++robot_count_;
+}
+
+bool SamplePipeline::QueuedSeq(int64_t seq) const {
+  for (int i = 0; i < robot_count_; ++i)
+    if (robots_[(robot_head_ + i) % kQueue].seq == seq) return true;
+  return false;
+}
+
+// Takes the queued samples in the order of their seq: board samples up to the oldest robot sample's seq first,
+// then that robot sample, unless it waits for its own board sample. A board sample newer than every robot sample
+// waits for its robot sample.
+bool SamplePipeline::NextEstimate(double wall_s) {
+  if (board_every_ <= 0) return false;
+  while (true) {
+    const bool have_robot = robot_count_ > 0;
+    // A board sample waits for a robot sample of its seq or later: over another socket, the robot samples before it
+    // may still be on their way.
+    if (board_count_ > 0 && have_robot && boards_[board_head_].seq <= robots_[robot_head_].seq) {
+      board_msg_ = boards_[board_head_];
+      board_head_ = (board_head_ + 1) % kQueue, --board_count_;
+      ApplyBoardSample(wall_s);
+      continue;
     }
-    // A newer sample: the waiting one's board sample is lost. Estimated (the filters see every sample), not
-    // published: the robot side has moved on.
-    waiting_ = false;
-    ++without_board_;
-    EstimateRobotSample(wall_s);
+    if (!have_robot) return false;
+    const robot_output_t& front = robots_[robot_head_];
+    // A newer board sample queued shows the front's own lost (the board channel keeps its order).
+    const bool lost = give_up_front_ || board_count_ > 0;
+    if (ExpectsBoardSample(front)) {
+      if (!lost) {
+        if (!front_wait_counted_) ++waited_for_board_;
+        front_wait_counted_ = true;
+        return false;
+      }
+      ++without_board_;
+    }
+    robot_msg_ = front;
+    robot_head_ = (robot_head_ + 1) % kQueue, --robot_count_;
+    times_seen_ = 1, give_up_front_ = false, front_wait_counted_ = false;
+    last_estimated_seq_ = robot_msg_.seq;
+    if (EstimateRobotSample(wall_s)) return true;
   }
-  robot_msg_ = incoming_msg_;
-  if (ExpectsBoardSample(robot_msg_)) {
-    waiting_ = true;
-    times_seen_ = 1;
-    ++waited_for_board_;
-    return false;
-  }
-  return EstimateRobotSample(wall_s);
+}
+
+void SamplePipeline::ApplyBoardSample(double wall_s) {
+  FromMessage(board_msg_, &board_sample_);
+  const int64_t accepted_before = estimator_.counters().board_samples;
+  estimator_.OnBoardSample(board_sample_);
+  if (estimator_.counters().board_samples > accepted_before) health_.OnBoardSample(board_sample_.utime, wall_s);
+  if (board_msg_.seq > newest_board_seq_) newest_board_seq_ = board_msg_.seq;
 }
 
 bool SamplePipeline::ExpectsBoardSample(const robot_output_t& m) const {

@@ -76,9 +76,10 @@ class SamplePipelinePairing : public ::testing::Test {
     std::mt19937 rng(5);
     std::vector<std::vector<uint8_t>> out;
     auto keep = [&](bool ready) {
-      if (!ready) return;
-      out.push_back(Encoded(p->board_out()));
-      out.push_back(Encoded(p->robot_out()));
+      for (; ready; ready = p->NextEstimate(0.0)) {
+        out.push_back(Encoded(p->board_out()));
+        out.push_back(Encoded(p->robot_out()));
+      }
     };
     for (int64_t k = 0; k < n; ++k) {
       const std::vector<uint8_t> robot = RobotOutput(k, &rng);
@@ -129,13 +130,23 @@ TEST_F(SamplePipelinePairing, ALostBoardSampleDoesNotStallAndAResentRobotSampleW
   EXPECT_EQ(p.robot_out().sample_seq, 0);
   EXPECT_EQ(p.without_their_board_sample(), 0);
   const std::vector<uint8_t> robot1 = RobotOutput(1, &rng), robot2 = RobotOutput(2, &rng),
-                             robot3 = RobotOutput(3, &rng);
-  EXPECT_TRUE(p.OnRobotBytes(robot1.data(), static_cast<int>(robot1.size()), 0.3));  // no board instant
+                             robot3 = RobotOutput(3, &rng), board4 = BoardSensors(4);
+  EXPECT_TRUE(p.OnRobotBytes(robot1.data(), static_cast<int>(robot1.size()), 0.3));   // no board instant
   EXPECT_FALSE(p.OnRobotBytes(robot2.data(), static_cast<int>(robot2.size()), 0.3));  // board 2 never comes
-  EXPECT_TRUE(p.OnRobotBytes(robot3.data(), static_cast<int>(robot3.size()), 0.3));   // 2 estimated, unpublished
+  EXPECT_FALSE(p.OnRobotBytes(robot3.data(), static_cast<int>(robot3.size()), 0.3));  // in order: behind 2
+  // Board 4 shows board 2 lost: 2 is estimated without it, then 3, in order; board 4 waits for robot sample 4.
+  EXPECT_TRUE(p.OnBoardBytes(board4.data(), static_cast<int>(board4.size()), 0.3));
+  EXPECT_EQ(p.robot_out().sample_seq, 2);
+  EXPECT_TRUE(p.NextEstimate(0.3));
   EXPECT_EQ(p.robot_out().sample_seq, 3);
+  EXPECT_FALSE(p.NextEstimate(0.3));
   EXPECT_EQ(p.without_their_board_sample(), 1);
-  EXPECT_EQ(p.estimator().counters().robot_samples, 4);  // the filters saw every sample
+  EXPECT_EQ(p.estimator().counters().robot_samples, 4);
+  EXPECT_EQ(p.estimator().counters().board_samples, 1);
+  const std::vector<uint8_t> robot4 = RobotOutput(4, &rng);
+  EXPECT_TRUE(p.OnRobotBytes(robot4.data(), static_cast<int>(robot4.size()), 0.3));  // its board is in: at once
+  EXPECT_EQ(p.estimator().counters().board_samples, 2);
+  EXPECT_EQ(p.without_their_board_sample(), 1);
 }
 
 }  // namespace

@@ -95,11 +95,12 @@ int64_t Counter(const YAML::Node& m, const std::string& process, const std::stri
 
 // What would make a lockstep run depend on arrival order or wall time, if it happened: a robot state ticked without
 // the board state of its sample, a robot sample estimated without its board sample, an operator command taken when
-// it came rather than at its time.
+// it came rather than at its time, a lost answer replaced by the one before.
 void ExpectNothingTakenOnArrival(const YAML::Node& m, const std::string& run) {
   EXPECT_EQ(Counter(m, "controller", "ticks_without_board_of_same_sample"), 0) << run;
   EXPECT_EQ(Counter(m, "estimator", "robot_samples_without_their_board_sample"), 0) << run;
   EXPECT_EQ(Counter(m, "controller", "operator_commands_taken_on_arrival"), 0) << run;
+  EXPECT_EQ(Counter(m, "sim_bridge", "lockstep_lost_answers"), 0) << run;
 }
 
 TEST(LockstepDeterminism, TruthIsBitIdenticalUnderLoadAndOverOneSocketPerChannel) {

@@ -53,8 +53,10 @@ class ControllerNode {
   void OnOperator(const operator_command_t& command);
   // The gate's verdict on an operator command at the current tick's clock; an accepted one takes effect.
   void TakeOperator(const operator_command_t& command);
-  // Ticks the waiting robot state once its board state is there (or known lost).
-  void TickIfReady(int64_t now_us);
+  // Ticks the waiting robot states, in order, whose board states are there (or known lost); the wall-clock bound
+  // of the wait only when clock_may_end_wait (after a drain of what was delivered).
+  void TickIfReady(int64_t now_us, bool clock_may_end_wait);
+  void TickOldest();
   void Tick(const robot_state_t& state, const board_state_t* board, int64_t received_us);
   // No state for stale_state_ms: damping, at the robot's rate, until states come again.
   void DampWhileStale(int64_t now_us);

@@ -6,13 +6,15 @@
 // Pairing by sample. On the robot the board's node has its own clock: each sample is taken as it comes. A
 // simulator samples the board at robot samples instead (sim_bridge: every second one, with the robot sample's seq)
 // and publishes the two on different channels, which a transport with one socket per channel (mpudpm) may deliver
-// in either order. With `board_every` = N > 0 a robot sample whose seq is a multiple of N waits for the board
-// sample of the same seq, so that the estimate never depends on which came first. It waits until that board
-// sample comes, or a newer message shows it lost (then the robot sample is estimated without it and not
-// published: its answer would be late), or the robot sample has come three times (the simulator resent it twice
-// without the board sample: estimated without it and published). All counted.
+// in either order, and in lockstep several samples may be in flight at once. With `board_every` = N > 0 robot and
+// board samples are taken in the order of their seq: a robot sample whose seq is a multiple of N waits (with the
+// samples behind it) for the board sample of the same seq, so that no estimate depends on which message came
+// first. It waits until that board sample comes, or a newer board sample shows it lost (the board channel keeps its
+// order), or the robot sample came three times (the simulator resent it twice without it), or 16 robot samples
+// wait behind it; then it is estimated without it. All counted.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include <csb/board_sensors_t.hpp>
@@ -32,11 +34,14 @@ class SamplePipeline {
   SamplePipeline(const EstimatorConfig& config, const LegKinematics& kinematics, int board_every = 0);
 
   // wall_s: the receiving clock in seconds, for the health monitor's staleness. An undecodable message is counted.
-  // True when robot_out() and board_out() hold the estimate of a robot sample that waited for this board sample.
+  // True when robot_out() and board_out() hold the estimate of a robot sample that waited for this board sample;
+  // NextEstimate() then gives any further ones.
   bool OnBoardBytes(const void* data, int size, double wall_s);
-  // True when robot_out() and board_out() hold the estimate for this sample, finite, to be published; false when
-  // it waits for its board sample (or is not publishable).
+  // True when robot_out() and board_out() hold the estimate for this sample (or one that waited before it),
+  // finite, to be published; false when it waits for its board sample (or is not publishable).
   bool OnRobotBytes(const void* data, int size, double wall_s);
+  // Pairing only: the next estimate that became ready with the last message, if any (call until false).
+  bool NextEstimate(double wall_s);
 
   const robot_state_t& robot_out() const { return robot_out_; }
   const board_state_t& board_out() const { return board_out_; }
@@ -51,7 +56,12 @@ class SamplePipeline {
  private:
   // Estimates robot_msg_; true when the outputs are ready to publish.
   bool EstimateRobotSample(double wall_s);
+  void ApplyBoardSample(double wall_s);  // board_msg_
   bool ExpectsBoardSample(const robot_output_t& m) const;
+  void QueueRobotSample();  // incoming_msg_, paired mode
+  bool QueuedSeq(int64_t seq) const;
+
+  static constexpr int kQueue = 16;
 
   StateEstimator estimator_;
   HealthMonitor health_;
@@ -65,8 +75,15 @@ class SamplePipeline {
   BoardState board_state_;
   robot_state_t robot_out_{};
   board_state_t board_out_{};
-  bool waiting_ = false;      // robot_msg_ waits for its board sample
-  int times_seen_ = 0;        // how often the waiting robot sample came
+  // Paired mode: robot and board samples not taken yet, oldest first (rings).
+  std::array<robot_output_t, kQueue> robots_{};
+  std::array<board_sensors_t, kQueue> boards_{};
+  int robot_head_ = 0, robot_count_ = 0, board_head_ = 0, board_count_ = 0;
+  int times_seen_ = 0;        // how often the oldest waiting robot sample came
+  bool give_up_front_ = false;  // the oldest robot sample goes without its board sample
+  bool front_wait_counted_ = false;
+  board_sensors_t incoming_board_{};
+  int64_t last_estimated_seq_ = -1;
   int64_t newest_board_seq_ = -1;
   int64_t decode_errors_ = 0;
   int64_t non_finite_outputs_ = 0;
