@@ -1,4 +1,5 @@
 // controller: robot and board state in, motor torques out. The same binary drives sim_bridge and hw_bridge.
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -32,7 +33,15 @@ int main(int argc, char** argv) {
   std::string snakeboard_params;
   app.add_option("--snakeboard-params", snakeboard_params,
                  "fitted simplified-model parameters (tools/identify); the steering geometry l is used");
+  // On the robot a board state that never comes must not stall the controller; a lockstep simulation waits for
+  // its answers anyway, and a longer bound keeps a board state the transport delivers late from being taken lost.
+  csb::controller::NodeTiming timing;
+  double board_wait_ms = 1e-3 * static_cast<double>(timing.board_wait_us);
+  app.add_option("--board-wait-ms", board_wait_ms, "longest wall-clock wait of a robot state for the board state "
+                 "of its sample (default 1; the scenario runner's lockstep runs: 50)")
+      ->check(CLI::Range(0.0, 1000.0));
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
+  timing.board_wait_us = static_cast<int64_t>(std::llround(board_wait_ms * 1e3));
 
   csb::controller::ControllerConfig config;
   try {
@@ -56,7 +65,7 @@ int main(int argc, char** argv) {
   lcm::LCM lcm(url);
   csb::RequireGood(lcm, url);
   try {
-    csb::controller::ControllerNode node(&lcm, config, initial, state_prefix);
+    csb::controller::ControllerNode node(&lcm, config, initial, state_prefix, timing);
     return node.Run(duration, csb::InstallStopSignals());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "controller: %s\n", e.what());

@@ -236,6 +236,9 @@ std::vector<RunProcess> StartHelpers(const ScenarioSpec& spec, const RunnerOptio
   std::vector<std::string> ctl = {o.build_dir + "/controller/controller", "--lcm-url", o.lcm_url, "--config",
                                   controller_config, "--mode", mode};
   if (faults) ctl.insert(ctl.end(), {"--state-channel-prefix", "FAULT_"});
+  // Lockstep without a fault proxy loses no board state on purpose: the controller waits long for a late one (over
+  // mpudpm LCM's receive thread may hand it over more than 1 ms after its robot state on a loaded machine).
+  if (!o.realtime && !faults) ctl.insert(ctl.end(), {"--board-wait-ms", "50"});
   if (!o.snakeboard_params.empty()) ctl.insert(ctl.end(), {"--snakeboard-params", o.snakeboard_params});
   helpers.push_back(Start("controller", ctl, o.out_dir));
   return helpers;
