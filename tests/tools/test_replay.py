@@ -130,7 +130,14 @@ class ReplayProcessesTest(ReplayTestBase):
         self.assertGreaterEqual(len(played), 0.98 * samples)
         for channel, message_type in ((channels.ROBOT_STATE, robot_state_t), (channels.BOARD_STATE, board_state_t),
                                       (channels.MOTOR_COMMAND, motor_command_t)):
-            answered = [message_type.decode(e.data).sample_seq for e in events[channel]]
+            messages = [message_type.decode(e.data) for e in events[channel]]
+            # The controller's damping once the replay's samples stop answers no sample (seq -1).
+            unanswering = [m for m in messages if m.sample_seq == -1]
+            if channel == channels.MOTOR_COMMAND:
+                self.assertTrue(all(m.mode == motor_command_t.MODE_DAMPING for m in unanswering))
+            else:
+                self.assertEqual(unanswering, [], channel)
+            answered = [m.sample_seq for m in messages if m.sample_seq != -1]
             self.assertGreaterEqual(len(answered), 0.9 * len(played), channel)
             self.assertTrue(set(answered) <= played, f"{channel} answers samples that were not replayed")
         self.assertIn("STATUS_estimator", events)
