@@ -81,5 +81,26 @@ TEST(ControllerConfig, IterationCountAtItsBoundIsAccepted) {
   EXPECT_EQ(LoadError(path), "");
 }
 
+// The delay compensation's switch is a boolean and its delays are in range; a tuned delay is taken as written.
+TEST(ControllerConfig, DelayCompensationSwitchAndDelaysAreChecked) {
+  auto with = [](const std::string& name, const char* key, const YAML::Node& value) {
+    return WriteEdited("delay_" + name, [&](YAML::Node& c) { c["delay_compensation"][key] = value; });
+  };
+  EXPECT_EQ(LoadError(with("on", "enabled", YAML::Node(true))), "");
+  EXPECT_TRUE(LoadControllerConfig(with("on2", "enabled", YAML::Node(true))).delay_compensation.enabled);
+  EXPECT_FALSE(LoadControllerConfig(with("off", "enabled", YAML::Node(false))).delay_compensation.enabled);
+  const std::string maybe = LoadError(with("maybe", "enabled", YAML::Node("maybe")));
+  EXPECT_NE(maybe.find("delay_compensation.enabled"), std::string::npos) << maybe;
+  const std::string negative = LoadError(with("neg", "transport_delay_ms", YAML::Node(-1.0)));
+  EXPECT_NE(negative.find("delay_compensation.transport_delay_ms"), std::string::npos) << negative;
+  const std::string huge = LoadError(with("huge", "actuation_delay_ms", YAML::Node(1e300)));
+  EXPECT_NE(huge.find("delay_compensation"), std::string::npos) << huge;
+  const std::string zero = LoadError(with("zero", "rate_gain_tuned_delay_ms", YAML::Node(0.0)));
+  EXPECT_NE(zero.find("delay_compensation.rate_gain_tuned_delay_ms"), std::string::npos) << zero;
+  EXPECT_EQ(LoadControllerConfig(with("tuned", "rate_gain_tuned_delay_ms", YAML::Node(2.0)))
+                .delay_compensation.rate_gain_tuned_delay_ms,
+            2.0);
+}
+
 }  // namespace
 }  // namespace csb::controller

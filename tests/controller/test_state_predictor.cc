@@ -1,13 +1,10 @@
 // The controller's delay compensation: the predictor carries a state forward over the configured delay exactly
 // as a motion at constant rates would move it, keeps the sample's clock and number, and is a copy when off; the
-// config refuses a switch that is not a boolean and delays out of range.
+// pelvis rate gain is scaled for a horizon beyond its tuned delay. (The config's checks of the delays are in
+// test_controller_config.cc.)
 #include "csb/controller/state_predictor.h"
 
-#include <unistd.h>
-
 #include <cmath>
-#include <fstream>
-#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -148,41 +145,6 @@ TEST(DelayScaledGains, ThePelvisRateGainShrinksWithTheHorizonBeyondItsTunedDelay
   EXPECT_EQ(WithDelayScaledGains(shorter).gains.dr, shorter.gains.dr);
   const ControllerConfig off = ShippedWith(false, 4.0);  // no compensation: the config's gains
   EXPECT_EQ(WithDelayScaledGains(off).gains.dr, off.gains.dr);
-}
-
-std::string ConfigWith(const std::string& name, const std::string& key, const YAML::Node& value) {
-  YAML::Node cfg = YAML::LoadFile(CSB_CONTROLLER_CONFIG);
-  cfg["urdf_path"] = std::string(CSB_MODEL_DIR) + "/cassie_reduced.urdf";
-  cfg["delay_compensation"][key] = value;
-  const std::string path = ::testing::TempDir() + "delay_" + name + "_" + std::to_string(getpid()) + ".yaml";
-  std::ofstream(path) << cfg << "\n";
-  return path;
-}
-
-std::string LoadError(const std::string& path) {
-  try {
-    LoadControllerConfig(path);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-TEST(ControllerConfig, DelayCompensationSwitchAndDelaysAreChecked) {
-  EXPECT_EQ(LoadError(ConfigWith("on", "enabled", YAML::Node(true))), "");
-  EXPECT_TRUE(LoadControllerConfig(ConfigWith("on2", "enabled", YAML::Node(true))).delay_compensation.enabled);
-  EXPECT_FALSE(LoadControllerConfig(ConfigWith("off", "enabled", YAML::Node(false))).delay_compensation.enabled);
-  const std::string maybe = LoadError(ConfigWith("maybe", "enabled", YAML::Node("maybe")));
-  EXPECT_NE(maybe.find("delay_compensation.enabled"), std::string::npos) << maybe;
-  const std::string negative = LoadError(ConfigWith("neg", "transport_delay_ms", YAML::Node(-1.0)));
-  EXPECT_NE(negative.find("delay_compensation.transport_delay_ms"), std::string::npos) << negative;
-  const std::string huge = LoadError(ConfigWith("huge", "actuation_delay_ms", YAML::Node(1e300)));
-  EXPECT_NE(huge.find("delay_compensation"), std::string::npos) << huge;
-  const std::string zero = LoadError(ConfigWith("zero", "rate_gain_tuned_delay_ms", YAML::Node(0.0)));
-  EXPECT_NE(zero.find("delay_compensation.rate_gain_tuned_delay_ms"), std::string::npos) << zero;
-  EXPECT_EQ(LoadControllerConfig(ConfigWith("tuned", "rate_gain_tuned_delay_ms", YAML::Node(2.0)))
-                .delay_compensation.rate_gain_tuned_delay_ms,
-            2.0);
 }
 
 }  // namespace
