@@ -64,7 +64,7 @@ void SimLoop::OnCommand(const lcm::ReceiveBuffer*, const std::string&, const mot
   const int64_t now = MonotonicMicros();
   NoteAnswered(msg->sample_seq, now);
   if (options_.lockstep) {
-    TakeLockstepAnswer(*msg, now);
+    TakeLockstepAnswer(*msg);
     return;
   }
   command_ = *msg;
@@ -73,7 +73,7 @@ void SimLoop::OnCommand(const lcm::ReceiveBuffer*, const std::string&, const mot
   status_.Increment(c_commands_);
 }
 
-void SimLoop::TakeLockstepAnswer(const motor_command_t& msg, int64_t wall_us) {
+void SimLoop::TakeLockstepAnswer(const motor_command_t& msg) {
   if (msg.sample_seq >= lockstep_total_steps_) return;  // the last sample: no step follows it
   const bool in_flight = msg.sample_seq >= 0 && msg.sample_seq <= seq_ && msg.sample_seq > seq_ - kInFlightSlots &&
                          Slot(msg.sample_seq).seq == msg.sample_seq;
@@ -81,21 +81,22 @@ void SimLoop::TakeLockstepAnswer(const motor_command_t& msg, int64_t wall_us) {
     status_.Increment(c_stale_);
     return;
   }
-  InFlightSample& slot = Slot(msg.sample_seq);
-  if (slot.answered) {
+  if (Slot(msg.sample_seq).answered) {
     // A second answer to the same sample (say, the controller's damping after a pause of the loop) would make
     // the step depend on which of the two came first: the first one is the answer, as on the robot.
     status_.Increment(c_repeated_);
     return;
   }
-  slot.command = msg;
-  slot.answered = true;
-  newest_answered_ = std::max(newest_answered_, msg.sample_seq);
-  while (oldest_unanswered_ <= seq_ && Slot(oldest_unanswered_).answered) ++oldest_unanswered_;
-  command_ = msg;
-  have_command_ = true;
-  last_command_wall_us_ = wall_us;
+  SetAnswer(msg.sample_seq, msg);
   status_.Increment(c_commands_);
+}
+
+void SimLoop::SetAnswer(int64_t seq, const motor_command_t& command) {
+  InFlightSample& slot = Slot(seq);
+  slot.command = command;
+  slot.answered = true;
+  newest_answered_ = std::max(newest_answered_, seq);
+  while (oldest_unanswered_ <= seq_ && Slot(oldest_unanswered_).answered) ++oldest_unanswered_;
 }
 
 bool SimLoop::LockstepStepAllowed() const {
@@ -110,10 +111,7 @@ void SimLoop::RecoverLockstep() {
   if (newest_answered_ > oldest_unanswered_) {
     // The controller answers in order: a later answer means this sample's state or answer was lost. The robot
     // would go on holding the last command; so does the simulation, and the report counts it.
-    InFlightSample& slot = Slot(oldest_unanswered_);
-    slot.command = Slot(oldest_unanswered_ - 1).command;
-    slot.answered = true;
-    while (oldest_unanswered_ <= seq_ && Slot(oldest_unanswered_).answered) ++oldest_unanswered_;
+    SetAnswer(oldest_unanswered_, Slot(oldest_unanswered_ - 1).command);
     status_.Increment(c_lost_answers_);
     return;
   }

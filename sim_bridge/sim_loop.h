@@ -65,7 +65,9 @@ class SimLoop {
   void PublishSample();
   void ApplyCommandAndStep();
   // Lockstep: the answer to a sample in flight (the first one counts), and whether the next step may be taken.
-  void TakeLockstepAnswer(const motor_command_t& msg, int64_t wall_us);
+  void TakeLockstepAnswer(const motor_command_t& msg);
+  // Records the answer to sample seq and moves the oldest unanswered sample on past every answered one.
+  void SetAnswer(int64_t seq, const motor_command_t& command);
   bool LockstepStepAllowed() const;
   // Lockstep, no answer for a while: the current sample again (exactly as first sent), or, when a later sample has
   // been answered, the oldest one's answer is lost and it gets its predecessor's, as the robot holds a command.
@@ -108,7 +110,6 @@ class SimLoop {
   };
   static constexpr int kInFlightSlots = 2 * TorqueDelayLine::kMaxDelay + 2;
   InFlightSample& Slot(int64_t seq) { return in_flight_[static_cast<size_t>(seq % kInFlightSlots)]; }
-  const InFlightSample& Slot(int64_t seq) const { return in_flight_[static_cast<size_t>(seq % kInFlightSlots)]; }
   void PublishInFlight(const InFlightSample& s);
   int torque_delay_steps_ = 0;
   int lockstep_ahead_ = 0;
