@@ -11,12 +11,7 @@ int SlotOf(int64_t seq) {
 }  // namespace
 
 bool SamplePairing::OnRobotState(const robot_state_t& state, int64_t now_us) {
-  if (count_ == kCapacity) return false;
-  Waiting& w = robots_[(head_ + count_) % kCapacity];
-  w.state = state;
-  w.arrival_us = now_us;
-  ++count_;
-  return true;
+  return robots_.push_back(Waiting{state, now_us});
 }
 
 void SamplePairing::OnBoardState(const board_state_t& state) {
@@ -46,25 +41,23 @@ const board_state_t* SamplePairing::NewestBefore(int64_t seq) const {
 }
 
 bool SamplePairing::Ready(int64_t now_us, bool clock_may_end_wait) const {
-  if (count_ == 0) return false;
-  const Waiting& w = Front();
-  if (count_ == kCapacity || !board_expected_ || BoardOf(w.state.sample_seq)) return true;
+  if (robots_.empty()) return false;
+  const Waiting& w = robots_.front();
+  if (robots_.full() || !board_expected_ || BoardOf(w.state.sample_seq)) return true;
   if (have_newest_ && newest_board_.sample_seq > w.state.sample_seq) return true;
   return clock_may_end_wait && now_us - w.arrival_us >= board_wait_us_;
 }
 
 bool SamplePairing::Queued(int64_t seq) const {
-  for (int i = 0; i < count_; ++i)
-    if (robots_[(head_ + i) % kCapacity].state.sample_seq == seq) return true;
+  for (int i = 0; i < robots_.size(); ++i)
+    if (robots_.at(i).state.sample_seq == seq) return true;
   return false;
 }
 
 const robot_state_t& SamplePairing::Take(const board_state_t** board) {
-  const Waiting& w = Front();
-  taken_ = w.state;
-  taken_arrival_us_ = w.arrival_us;
-  head_ = (head_ + 1) % kCapacity;
-  --count_;
+  taken_ = robots_.front().state;
+  taken_arrival_us_ = robots_.front().arrival_us;
+  robots_.pop_front();
   const board_state_t* same = BoardOf(taken_.sample_seq);
   if (same) {
     ++paired_;

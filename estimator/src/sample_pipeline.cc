@@ -25,13 +25,12 @@ bool SamplePipeline::OnBoardBytes(const void* data, int size, double wall_s) {
     ApplyBoardSample(wall_s);
     return false;
   }
-  if (board_count_ == kQueue) {  // robot samples stopped while board samples go on: the oldest is taken now
-    board_msg_ = boards_[board_head_];
-    board_head_ = (board_head_ + 1) % kQueue, --board_count_;
+  if (boards_.full()) {  // robot samples stopped while board samples go on: the oldest is taken now
+    board_msg_ = boards_.front();
+    boards_.pop_front();
     ApplyBoardSample(wall_s);
   }
-  boards_[(board_head_ + board_count_) % kQueue] = incoming_board_;
-  ++board_count_;
+  boards_.push_back(incoming_board_);
   return NextEstimate(wall_s);
 }
 
@@ -49,22 +48,20 @@ bool SamplePipeline::OnRobotBytes(const void* data, int size, double wall_s) {
 }
 
 void SamplePipeline::QueueRobotSample() {
-  if (robot_count_ > 0 && incoming_msg_.seq == robots_[robot_head_].seq) {  // the waiting one again (a resend)
+  if (!robots_.empty() && incoming_msg_.seq == robots_.front().seq) {  // the waiting one again (a resend)
     if (++times_seen_ >= kTimesSeenWithoutBoard) give_up_front_ = true;
     return;
   }
   // Resent while waiting behind another (queued already), or estimated already while others wait: taken once.
-  if (QueuedSeq(incoming_msg_.seq) || (robot_count_ > 0 && incoming_msg_.seq <= last_estimated_seq_)) return;
-  if (robot_count_ == 0) times_seen_ = 1, give_up_front_ = false;
-  if (robot_count_ == kQueue) give_up_front_ = true;  // 16 behind the oldest: its board sample is not coming
-  if (robot_count_ == kQueue) return;  // taken once the oldest has gone: the simulator resends it
-  robots_[(robot_head_ + robot_count_) % kQueue] = incoming_msg_;
-  ++robot_count_;
+  if (QueuedSeq(incoming_msg_.seq) || (!robots_.empty() && incoming_msg_.seq <= last_estimated_seq_)) return;
+  if (robots_.empty()) times_seen_ = 1, give_up_front_ = false;
+  if (robots_.full()) give_up_front_ = true;  // 16 behind the oldest: its board sample is not coming
+  robots_.push_back(incoming_msg_);  // refused when full: taken once the oldest has gone, the simulator resends it
 }
 
 bool SamplePipeline::QueuedSeq(int64_t seq) const {
-  for (int i = 0; i < robot_count_; ++i)
-    if (robots_[(robot_head_ + i) % kQueue].seq == seq) return true;
+  for (int i = 0; i < robots_.size(); ++i)
+    if (robots_.at(i).seq == seq) return true;
   return false;
 }
 
@@ -74,19 +71,19 @@ bool SamplePipeline::QueuedSeq(int64_t seq) const {
 bool SamplePipeline::NextEstimate(double wall_s) {
   if (board_every_ <= 0) return false;
   while (true) {
-    const bool have_robot = robot_count_ > 0;
+    const bool have_robot = !robots_.empty();
     // A board sample waits for a robot sample of its seq or later: over another socket, the robot samples before it
     // may still be on their way.
-    if (board_count_ > 0 && have_robot && boards_[board_head_].seq <= robots_[robot_head_].seq) {
-      board_msg_ = boards_[board_head_];
-      board_head_ = (board_head_ + 1) % kQueue, --board_count_;
+    if (!boards_.empty() && have_robot && boards_.front().seq <= robots_.front().seq) {
+      board_msg_ = boards_.front();
+      boards_.pop_front();
       ApplyBoardSample(wall_s);
       continue;
     }
     if (!have_robot) return false;
-    const robot_output_t& front = robots_[robot_head_];
+    const robot_output_t& front = robots_.front();
     // A newer board sample queued shows the front's own lost (the board channel keeps its order).
-    const bool lost = give_up_front_ || board_count_ > 0;
+    const bool lost = give_up_front_ || !boards_.empty();
     if (ExpectsBoardSample(front)) {
       if (!lost) {
         if (!front_wait_counted_) ++waited_for_board_;
@@ -96,7 +93,7 @@ bool SamplePipeline::NextEstimate(double wall_s) {
       ++without_board_;
     }
     robot_msg_ = front;
-    robot_head_ = (robot_head_ + 1) % kQueue, --robot_count_;
+    robots_.pop_front();
     times_seen_ = 1, give_up_front_ = false, front_wait_counted_ = false;
     last_estimated_seq_ = robot_msg_.seq;
     if (EstimateRobotSample(wall_s)) return true;

@@ -13,6 +13,7 @@
 #include <cstdint>
 
 #include <csb/board_state_t.hpp>
+#include <csb/fixed_queue.h>
 #include <csb/robot_state_t.hpp>
 
 namespace csb::controller {
@@ -36,9 +37,8 @@ class SamplePairing {
   // Takes the oldest waiting robot state; *board is the board state to tick it with (nullptr before any).
   const robot_state_t& Take(const board_state_t** board);
 
-  bool waiting() const { return count_ > 0; }
+  bool waiting() const { return !robots_.empty(); }
   bool Queued(int64_t seq) const;  // a robot state of that sample waits
-  int64_t waiting_seq() const { return Front().state.sample_seq; }      // of the oldest waiting robot state
   int64_t robot_arrival_us() const { return taken_arrival_us_; }        // wall time the last taken one arrived
   int64_t paired() const { return paired_; }      // ticked with the board state of the same sample
   int64_t unpaired() const { return unpaired_; }  // ticked with an older one (lost, late, or none yet)
@@ -48,13 +48,11 @@ class SamplePairing {
     robot_state_t state{};
     int64_t arrival_us = 0;
   };
-  const Waiting& Front() const { return robots_[head_]; }
   const board_state_t* BoardOf(int64_t seq) const;
   const board_state_t* NewestBefore(int64_t seq) const;
 
   int64_t board_wait_us_;
-  std::array<Waiting, kCapacity> robots_{};
-  int head_ = 0, count_ = 0;
+  FixedQueue<Waiting, kCapacity> robots_;
   std::array<board_state_t, kCapacity> boards_{};  // by sample_seq modulo kCapacity
   std::array<bool, kCapacity> have_board_{};
   board_state_t newest_board_{};

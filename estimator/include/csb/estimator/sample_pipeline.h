@@ -14,13 +14,13 @@
 // wait behind it; then it is estimated without it. All counted.
 #pragma once
 
-#include <array>
 #include <cstdint>
 
 #include <csb/board_sensors_t.hpp>
 #include <csb/board_state_t.hpp>
 #include <csb/robot_output_t.hpp>
 #include <csb/robot_state_t.hpp>
+#include <csb/fixed_queue.h>
 
 #include "csb/estimator/health_monitor.h"
 #include "csb/estimator/state_estimator.h"
@@ -75,10 +75,9 @@ class SamplePipeline {
   BoardState board_state_;
   robot_state_t robot_out_{};
   board_state_t board_out_{};
-  // Paired mode: robot and board samples not taken yet, oldest first (rings).
-  std::array<robot_output_t, kQueue> robots_{};
-  std::array<board_sensors_t, kQueue> boards_{};
-  int robot_head_ = 0, robot_count_ = 0, board_head_ = 0, board_count_ = 0;
+  // Paired mode: robot and board samples not taken yet, oldest first.
+  FixedQueue<robot_output_t, kQueue> robots_;
+  FixedQueue<board_sensors_t, kQueue> boards_;
   int times_seen_ = 0;        // how often the oldest waiting robot sample came
   bool give_up_front_ = false;  // the oldest robot sample goes without its board sample
   bool front_wait_counted_ = false;
