@@ -50,6 +50,7 @@ SimLoop::SimLoop(lcm::LCM* lcm, std::unique_ptr<CassieBoardSim> sim, const SimLo
   c_latency_p90_ = status_.AddCounter("latency_p90_us");
   c_latency_p99_ = status_.AddCounter("latency_p99_us");
   c_latency_max_ = status_.AddCounter("latency_max_us");
+  c_transport_delay_ = status_.AddCounter("transport_delay_us");
   published_seq_.fill(-1);
   lcm_->subscribe(channel::kMotorCommand, &SimLoop::OnCommand, this);
 }
@@ -131,6 +132,8 @@ void SimLoop::PublishSample() {
   sim_->ReadRobotOutput(&output_);
   sim_->ReadGroundTruth(&truth_);
   output_.seq = seq_;
+  output_.transport_delay_measured = transport_delay_.Measured(seq_);
+  output_.transport_delay_us = std::max(0, transport_delay_.MeanUs(seq_));
   truth_.sample_seq = seq_;
   sensors_.Corrupt(&output_);
   if (board_sample) {
@@ -167,6 +170,9 @@ void SimLoop::NoteAnswered(int64_t seq, int64_t wall_us) {
   if (published_seq_[slot] != seq || answered_[slot]) return;
   answered_[slot] = true;
   latency_.Record(wall_us - published_wall_us_[slot]);
+  // In lockstep the wall clock says how fast the machine is, not how old the acting state is: that is measured
+  // per step in simulated time (ApplyCommandAndStep).
+  if (!options_.lockstep) transport_delay_.Record(wall_us - published_wall_us_[slot], seq_);
 }
 
 std::array<double, kNumMotors> SimLoop::TorqueOf(const motor_command_t& command,
@@ -190,6 +196,11 @@ void SimLoop::ApplyCommandAndStep() {
     const InFlightSample& slot = Slot(acting < 0 ? 0 : acting);
     sim_->SetMotorTorques(acting < 0 ? std::array<double, kNumMotors>{}
                                      : TorqueOf(slot.command, slot.output.motor_velocity));
+    // The age of the state behind it: its sample's time less the time of the state it was computed from (the
+    // command's utime; 0 when it answers its own sample, more behind a delaying link or for a held command). A
+    // zero-torque command acts on no state.
+    if (acting >= 0 && slot.command.mode != motor_command_t::MODE_ZERO)
+      transport_delay_.Record(slot.output.utime - slot.command.utime, seq_);
   } else {
     sim_->SetMotorTorques(delay_.Push(have_command_ ? TorqueOf(command_, output_.motor_velocity)
                                                     : std::array<double, kNumMotors>{}));
@@ -215,6 +226,7 @@ void SimLoop::PublishStatus(bool force) {
   status_.Set(c_latency_p90_, latency_.Percentile(0.9));
   status_.Set(c_latency_p99_, latency_.Percentile(0.99));
   status_.Set(c_latency_max_, latency_.max_us());
+  status_.Set(c_transport_delay_, transport_delay_.MeanUs(seq_));
   status_.MaybePublish(now, kPeriodUs, true);
 }
 

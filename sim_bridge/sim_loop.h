@@ -20,6 +20,7 @@
 #include <csb/lcm_util/status_publisher.h>
 #include <csb/motor_command_t.hpp>
 #include <csb/robot_output_t.hpp>
+#include <csb/transport_delay_window.h>
 
 #include "csb/cassie_board_sim/cassie_board_sim.h"
 #include "sensor_model.h"
@@ -96,6 +97,7 @@ class SimLoop {
   StatusPublisher status_;
   int c_steps_, c_commands_, c_dropped_, c_stale_, c_resends_, c_overruns_, c_late_, c_timeouts_, c_warnings_;
   int c_repeated_, c_lost_answers_, c_latency_samples_, c_latency_p50_, c_latency_p90_, c_latency_p99_, c_latency_max_;
+  int c_transport_delay_;
 
   // Lockstep: the samples in flight by seq modulo kInFlightSlots: what was published (a resend is the same
   // bytes, not new sensor noise) and the answer taken for it (damping acts on the velocities of its own sample).
@@ -130,6 +132,9 @@ class SimLoop {
   std::array<int64_t, kLatencySlots> published_seq_{}, published_wall_us_{};
   std::array<bool, kLatencySlots> answered_{};
   LatencyHistogram latency_;
+  // The controller's transport delay, carried on every robot output: lockstep, the age in simulated time of the
+  // state behind the command acting at each step; real time, the wall-clock latency of each answered sample.
+  TransportDelayWindow transport_delay_;
   int64_t last_status_us_ = -1;
 };
 

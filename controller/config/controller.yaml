@@ -38,7 +38,8 @@ safety:
 delay_compensation:             # the state is predicted over this delay before the solve (docs/realtime.md)
   enabled: true
   actuation_delay_ms: 3         # command to joint torque: Cassie's drives (sim_bridge's torque_delay_steps)
-  transport_delay_ms: 0.5       # sample to command: about the measured latency p50 (docs/realtime.md)
+  transport_delay: measured     # measured: the bridge's figure on each state (docs/realtime.md), or configured
+  transport_delay_ms: 0.5       # sample to command: the value until one is measured (and with configured, always)
   rate_gain_tuned_delay_ms: 3.5 # sample to torque at which balance.dr was tuned; a longer horizon h: dr x 3.5/h
 
 qp:

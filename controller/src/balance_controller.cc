@@ -42,6 +42,7 @@ qp::ActiveSetQpOptions QpOptions(const QpSettings& s) {
 BalanceController::BalanceController(const ControllerConfig& config, const cassie_model::CassieModel& model)
     : config_(config),
       model_(model),
+      pelvis_rate_gain_(config.gains.dr),
       builder_(ToQpWeights(config.weights)),
       qp_input_(qp::BalanceQpInput::Defaults()),
       solver_(qp::kNumBalanceVariables, qp::kNumBalanceGeneralRows, QpOptions(config.qp)) {
@@ -85,7 +86,7 @@ void BalanceController::DesiredWrench(const BalanceState& state, const BalanceRe
   const Eigen::Vector3d w_d_body = R.transpose() * Eigen::Vector3d(0, 0, ref.board_heading_rate + ref.psi_rate);
   const Eigen::Vector3d kr_xi = config_.gains.kr.cwiseProduct(xi);
   const Eigen::Vector3d torque_body =
-      -2.0 * (delta * kr_xi + Hat(xi) * kr_xi) - config_.gains.dr.cwiseProduct(w_body - w_d_body);
+      -2.0 * (delta * kr_xi + Hat(xi) * kr_xi) - pelvis_rate_gain_.cwiseProduct(w_body - w_d_body);
   out->desired_wrench.head<3>() = force;
   out->desired_wrench.tail<3>() = R * torque_body;
 }

@@ -51,9 +51,14 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   c.safety.damping_gain = r.AtLeast("safety.damping_gain", 0);
   c.delay_compensation.enabled = r.Bool("delay_compensation.enabled");
   c.delay_compensation.actuation_delay_ms = r.AtLeast("delay_compensation.actuation_delay_ms", 0);
+  const std::string transport = r.String("delay_compensation.transport_delay");
+  if (transport != "measured" && transport != "configured")
+    r.Fail("delay_compensation.transport_delay", "must be measured or configured");
+  c.delay_compensation.transport_delay_measured = transport == "measured";
   c.delay_compensation.transport_delay_ms = r.AtLeast("delay_compensation.transport_delay_ms", 0);
-  if (c.delay_compensation.actuation_delay_ms + c.delay_compensation.transport_delay_ms > 50)
-    r.Fail("delay_compensation", "delays above 50 ms in all: a prediction that far is no help to a balance loop");
+  if (c.delay_compensation.actuation_delay_ms + c.delay_compensation.transport_delay_ms > kMaxPredictionHorizonMs)
+    r.Fail("delay_compensation", "delays above " + YamlFile::FormatNumber(kMaxPredictionHorizonMs) +
+                                     " ms in all: a prediction that far is no help to a balance loop");
   c.delay_compensation.rate_gain_tuned_delay_ms = r.Number("delay_compensation.rate_gain_tuned_delay_ms", 0.1, 50);
   c.qp.max_iterations = r.Integer("qp.max_iterations", 1, kMaxQpIterations);
   RideSettings& ride = c.ride;

@@ -19,7 +19,7 @@ constexpr int64_t kRestartedCountGap = 2000;
 ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, int8_t initial_mode,
                                const std::string& state_channel_prefix, const NodeTiming& timing)
     : lcm_(lcm),
-      config_(WithDelayScaledGains(config)),  // the gains the configured delay asks for
+      config_(config),
       model_(cassie_model::CassieModel::FromUrdfFile(config.urdf_path)),
       balance_(config_, model_),
       safety_(config.safety),
@@ -53,11 +53,20 @@ ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, in
   c_answers_resent_ = status_.AddCounter("answers_resent");
   c_operator_on_arrival_ = status_.AddCounter("operator_commands_taken_on_arrival");
   c_operator_dropped_ = status_.AddCounter("operator_commands_dropped_unheld");
+  c_horizon_us_ = status_.AddCounter("prediction_horizon_us");
+  c_configured_delay_ticks_ = status_.AddCounter("ticks_on_configured_transport_delay");
+  status_.Set(c_horizon_us_, std::llround(1e6 * predictor_.horizon_s()));
+  FollowHorizonWithRateGain();  // the gains the configured delay asks for, until a state says otherwise
   lcm_->subscribe(state_channel_prefix + channel::kRobotState, &ControllerNode::OnRobotState, this);
   lcm_->subscribe(state_channel_prefix + channel::kBoardState, &ControllerNode::OnBoardState, this);
   state_.q.setZero();
   state_.v.setZero();
   answer_.sample_seq = answer_.command_seq = -1;
+}
+
+void ControllerNode::FollowHorizonWithRateGain() {
+  balance_.SetPelvisRateGain(config_.gains.dr * RateGainScale(config_.delay_compensation, predictor_.horizon_s()));
+  status_.Set(c_horizon_us_, std::llround(1e6 * predictor_.horizon_s()));
 }
 
 void ControllerNode::OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* msg) {
@@ -166,6 +175,10 @@ void ControllerNode::PublishDamping(int64_t sample_seq, int64_t utime, SafetyVer
 
 void ControllerNode::Tick(const robot_state_t& measured, const board_state_t* board, int64_t received_us) {
   const int64_t start = MonotonicMicros();
+  // The horizon from the transport delay the bridge measured (carried on the state), then the gain it asks for.
+  if (predictor_.UpdateHorizon(measured)) FollowHorizonWithRateGain();
+  if (config_.delay_compensation.enabled && !predictor_.on_measured_delay())
+    status_.Increment(c_configured_delay_ticks_);
   const robot_state_t& s = predictor_.Predict(measured);  // over the delay to the torque (clock and seq kept)
   status_.Increment(c_ticks_);
   status_.Set(c_paired_, pairing_.paired());

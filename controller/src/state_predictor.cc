@@ -1,20 +1,39 @@
 #include "csb/controller/state_predictor.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <csb/cassie_joints.h>
 
 namespace csb::controller {
 
-StatePredictor::StatePredictor(const DelayCompensationSettings& settings)
-    : horizon_s_(settings.enabled ? 1e-3 * (settings.actuation_delay_ms + settings.transport_delay_ms) : 0.0) {}
+namespace {
 
-ControllerConfig WithDelayScaledGains(const ControllerConfig& config) {
-  ControllerConfig scaled = config;
-  const double horizon_ms = 1e3 * StatePredictor(config.delay_compensation).horizon_s();
-  const double tuned_ms = config.delay_compensation.rate_gain_tuned_delay_ms;
-  if (horizon_ms > tuned_ms && tuned_ms > 0) scaled.gains.dr *= tuned_ms / horizon_ms;
-  return scaled;
+double HorizonMs(const DelayCompensationSettings& s, double transport_ms) {
+  return std::min(s.actuation_delay_ms + std::max(0.0, transport_ms), kMaxPredictionHorizonMs);
+}
+
+}  // namespace
+
+StatePredictor::StatePredictor(const DelayCompensationSettings& settings)
+    : settings_(settings),
+      horizon_s_(settings.enabled ? 1e-3 * HorizonMs(settings, settings.transport_delay_ms) : 0.0) {}
+
+bool StatePredictor::UpdateHorizon(const robot_state_t& state) {
+  if (!settings_.enabled) return false;
+  on_measured_ = settings_.transport_delay_measured && state.transport_delay_measured;
+  const double transport_ms = on_measured_ ? 1e-3 * state.transport_delay_us : settings_.transport_delay_ms;
+  const double horizon_s = 1e-3 * HorizonMs(settings_, transport_ms);
+  if (horizon_s == horizon_s_) return false;
+  horizon_s_ = horizon_s;
+  return true;
+}
+
+double RateGainScale(const DelayCompensationSettings& settings, double horizon_s) {
+  const double horizon_ms = 1e3 * horizon_s;
+  const double tuned_ms = settings.rate_gain_tuned_delay_ms;
+  if (!settings.enabled || !(horizon_ms > tuned_ms) || !(tuned_ms > 0)) return 1.0;
+  return tuned_ms / horizon_ms;
 }
 
 void RotateByBodyRate(const double omega[3], double h, double q[4]) {

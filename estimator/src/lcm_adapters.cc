@@ -47,6 +47,8 @@ void FromMessage(const robot_output_t& m, RobotSample* out) {
   out->gyro = Eigen::Vector3d(m.imu_angular_velocity[0], m.imu_angular_velocity[1], m.imu_angular_velocity[2]);
   out->accel =
       Eigen::Vector3d(m.imu_linear_acceleration[0], m.imu_linear_acceleration[1], m.imu_linear_acceleration[2]);
+  out->transport_delay_measured = m.transport_delay_measured;
+  out->transport_delay_us = m.transport_delay_us;
 }
 
 void FromMessage(const board_sensors_t& m, BoardSample* out) {
@@ -74,6 +76,8 @@ void ToMessage(const RobotState& s, robot_state_t* out) {
   for (int i = 0; i < kNumContactPoints; ++i) out->foot_contact[i] = s.foot_contact[i];
   CopyOut(s.pelvis_position_std, out->pelvis_position_std);
   CopyOut(s.pelvis_velocity_std, out->pelvis_velocity_std);
+  out->transport_delay_measured = s.transport_delay_measured;
+  out->transport_delay_us = s.transport_delay_us;
 }
 
 void ToMessage(const BoardState& s, board_state_t* out) {
@@ -101,6 +105,8 @@ bool TruthToStates(const ground_truth_t& t, robot_state_t* robot, board_state_t*
   const bool first = board->utime == 0;
   robot->utime = board->utime = t.utime;
   robot->sample_seq = board->sample_seq = t.sample_seq;
+  robot->transport_delay_measured = false;  // ground truth carries no measure: the controller's configured delay
+  robot->transport_delay_us = 0;
   for (int i = 0; i < 3; ++i) {
     robot->pelvis_position[i] = t.pelvis_position[i];
     robot->pelvis_velocity[i] = t.pelvis_velocity[i];

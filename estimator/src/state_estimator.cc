@@ -101,6 +101,8 @@ void StateEstimator::OnRobotSample(const RobotSample& sample, RobotState* robot,
   *board = last_board_;
   robot->utime = board->utime = sample.utime;
   robot->sample_seq = board->sample_seq = sample.seq;
+  robot->transport_delay_measured = sample.transport_delay_measured;
+  robot->transport_delay_us = sample.transport_delay_us;
 }
 
 // Takes the filters' estimate as the output when every number of it is finite. Otherwise (never seen with sane

@@ -38,8 +38,9 @@ void HwBridge::HandleRobotDatagram(int64_t now) {
     ++counters_.invalid_robot_packets;
     return;
   }
-  if (Publish(lcm_, csb::channel::kRobotOutput, cycle_.EncodeRobotOutput()) != 0) ++counters_.lcm_errors;
   const int64_t seq = cycle_.latest_sample_seq();
+  cycle_.SetTransportDelay(transport_delay_.Measured(seq), transport_delay_.MeanUs(seq));
+  if (Publish(lcm_, csb::channel::kRobotOutput, cycle_.EncodeRobotOutput()) != 0) ++counters_.lcm_errors;
   published_[static_cast<size_t>(seq) % kTimedSamples] = {seq, MonotonicMicros(), false};
   ++counters_.robot_outputs;
 }
@@ -57,6 +58,7 @@ void HwBridge::OnCommand(const lcm::ReceiveBuffer*, const std::string&, const cs
     if (p.seq == command->sample_seq && !p.answered) {
       p.answered = true;
       latency_.Record(p.at_us, arrival);
+      transport_delay_.Record(arrival - p.at_us, cycle_.latest_sample_seq());
     }
   }
   const bool for_newest = command->sample_seq == cycle_.latest_sample_seq();
@@ -139,7 +141,8 @@ void HwBridge::PublishStatus(int64_t now) {
                         can_ ? can_->counters() : CanTransportCounters{},
                         latency_.Summary(),
                         can_.has_value(),
-                        last_robot_packet_ >= 0 && now - last_robot_packet_ <= timing_.robot_silence_us};
+                        last_robot_packet_ >= 0 && now - last_robot_packet_ <= timing_.robot_silence_us,
+                        transport_delay_.MeanUs(cycle_.latest_sample_seq())};
   status_.Publish(in, now);
 }
 

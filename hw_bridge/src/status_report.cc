@@ -24,6 +24,7 @@ void ForEachCounter(const StatusInputs& in, Visit&& visit) {
   visit("answer_latency_p90_us", in.answer_latency.p90_us);
   visit("answer_latency_p99_us", in.answer_latency.p99_us);
   visit("answer_latency_max_us", in.answer_latency.max_us);
+  visit("transport_delay_us", in.transport_delay_us);
 
   visit("udp_datagrams", in.udp.datagrams);
   visit("udp_kept", in.udp.kept);

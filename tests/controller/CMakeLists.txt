@@ -32,7 +32,7 @@ csb_add_gtest(test_controller_node SOURCES test_controller_node.cc LIBS csb_cont
   NETNS PREFIX controller.node. FILTER_PREFIX ControllerNodeTest. PROPERTIES TIMEOUT 60
   CASES OperatorCommandsWithImpossibleCountsAreCountedNotDecoded MalformedStaleAndReorderedOperatorCommandsAreCounted
         CommandsDoNotDependOnWhetherTheBoardStateCameFirst StaleStateIsAnsweredWithDampingCommands
-        ASampleIsTickedOnceHoweverOftenItComes)
+        ASampleIsTickedOnceHoweverOftenItComes ThePredictionHorizonFollowsTheMeasuredTransportDelay)
 
 # The riding gaits and outer loops (controller.ride.*), with the shipped settings.
 csb_add_gtest(test_ride_planner SOURCES test_ride_planner.cc test_cycle_average.cc test_fitted_snakeboard_parameters.cc

@@ -81,7 +81,8 @@ TEST(ControllerConfig, IterationCountAtItsBoundIsAccepted) {
   EXPECT_EQ(LoadError(path), "");
 }
 
-// The delay compensation's switch is a boolean and its delays are in range; a tuned delay is taken as written.
+// The delay compensation's switch is a boolean, its transport delay measured or configured and its delays in
+// range; a tuned delay is taken as written.
 TEST(ControllerConfig, DelayCompensationSwitchAndDelaysAreChecked) {
   auto with = [](const std::string& name, const char* key, const YAML::Node& value) {
     return WriteEdited("delay_" + name, [&](YAML::Node& c) { c["delay_compensation"][key] = value; });
@@ -100,6 +101,13 @@ TEST(ControllerConfig, DelayCompensationSwitchAndDelaysAreChecked) {
   EXPECT_EQ(LoadControllerConfig(with("tuned", "rate_gain_tuned_delay_ms", YAML::Node(2.0)))
                 .delay_compensation.rate_gain_tuned_delay_ms,
             2.0);
+  // The transport delay is the measured one (shipped) or the configured one; anything else is refused.
+  EXPECT_TRUE(LoadControllerConfig(CSB_CONTROLLER_CONFIG).delay_compensation.transport_delay_measured);
+  EXPECT_FALSE(LoadControllerConfig(with("configured", "transport_delay", YAML::Node("configured")))
+                   .delay_compensation.transport_delay_measured);
+  const std::string guessed = LoadError(with("guessed", "transport_delay", YAML::Node("guessed")));
+  EXPECT_NE(guessed.find("delay_compensation.transport_delay"), std::string::npos) << guessed;
+  EXPECT_NE(guessed.find("measured or configured"), std::string::npos) << guessed;
 }
 
 }  // namespace

@@ -280,5 +280,25 @@ TEST_F(ControllerNodeTest, ASampleIsTickedOnceHoweverOftenItComes) {
   EXPECT_EQ(Counter("answers_resent"), 1);  // the older one (5000) is not the last answer: not answered
 }
 
+// The horizon in use follows the transport delay carried on the states, and the status shows it; states that carry
+// none are ticked on the configured delay and counted so.
+TEST_F(ControllerNodeTest, ThePredictionHorizonFollowsTheMeasuredTransportDelay) {
+  ASSERT_TRUE(lcm_.good() && probe_.good());
+  ControllerNode node(&lcm_, config_, operator_command_t::MODE_STAND);
+  for (int64_t seq = 1; seq <= 6; ++seq) {
+    robot_state_t robot = StandingState(seq);
+    robot.transport_delay_measured = seq > 2;  // the first two before the bridge measured anything
+    robot.transport_delay_us = 2750;
+    const board_state_t board = BoardStateOf(seq);
+    probe_.publish(channel::kBoardState, &board);
+    probe_.publish(channel::kRobotState, &robot);
+  }
+  RunNode(&node);
+  EXPECT_EQ(Counter("ticks"), 6);
+  EXPECT_EQ(Counter("ticks_on_configured_transport_delay"), 2);
+  EXPECT_EQ(Counter("prediction_horizon_us"),
+            std::llround(1e3 * config_.delay_compensation.actuation_delay_ms) + 2750);
+}
+
 }  // namespace
 }  // namespace csb::controller

@@ -1,14 +1,14 @@
-// The controller's delay compensation: the predictor carries a state forward over the configured delay exactly
-// as a motion at constant rates would move it, keeps the sample's clock and number, and is a copy when off; the
-// pelvis rate gain is scaled for a horizon beyond its tuned delay. (The config's checks of the delays are in
-// test_controller_config.cc.)
+// The controller's delay compensation: the predictor carries a state forward over its horizon exactly as a motion
+// at constant rates would move it, keeps the sample's clock and number, and is a copy when off; the horizon is the
+// actuation delay plus the transport delay measured on the state (the configured one when none is, or when the
+// config says so), within the horizon limit; the pelvis rate gain is scaled for a horizon beyond its tuned delay.
+// (The config's checks of the delays are in test_controller_config.cc.)
 #include "csb/controller/state_predictor.h"
 
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <csb/cassie_joints.h>
 
@@ -19,6 +19,7 @@ DelayCompensationSettings Settings(bool enabled, double actuation_ms, double tra
   DelayCompensationSettings s;
   s.enabled = enabled;
   s.actuation_delay_ms = actuation_ms;
+  s.transport_delay_measured = true;
   s.transport_delay_ms = transport_ms;
   s.rate_gain_tuned_delay_ms = 3.5;
   return s;
@@ -122,29 +123,65 @@ TEST(StatePredictor, ANonFiniteRateLeavesTheOrientationToTheSafetyMonitor) {
   EXPECT_TRUE(std::isnan(p.pelvis_position[0]));  // a NaN rate still shows: the monitor damps on it
 }
 
-ControllerConfig ShippedWith(bool enabled, double transport_ms) {
-  ControllerConfig c = LoadControllerConfig(CSB_CONTROLLER_CONFIG);
-  c.delay_compensation = Settings(enabled, 3.0, transport_ms);
-  return c;
+robot_state_t WithMeasuredDelay(int32_t delay_us) {
+  robot_state_t s = Moving(1.0, 0.5);
+  s.transport_delay_measured = true;
+  s.transport_delay_us = delay_us;
+  return s;
+}
+
+// The horizon follows the transport delay each state carries; a state without one (the bridge has measured
+// nothing recent) takes the configured delay again.
+TEST(StatePredictor, TheHorizonIsTheActuationDelayPlusTheMeasuredTransportDelay) {
+  StatePredictor predictor(Settings(true, 3.0, 0.5));
+  EXPECT_DOUBLE_EQ(predictor.horizon_s(), 0.0035);  // before any state: the configured delays
+  EXPECT_FALSE(predictor.on_measured_delay());
+  EXPECT_TRUE(predictor.UpdateHorizon(WithMeasuredDelay(3250)));
+  EXPECT_DOUBLE_EQ(predictor.horizon_s(), 0.00625);
+  EXPECT_TRUE(predictor.on_measured_delay());
+  EXPECT_FALSE(predictor.UpdateHorizon(WithMeasuredDelay(3250)));  // unchanged
+  // The prediction is over the new horizon.
+  const robot_state_t now = WithMeasuredDelay(3250);
+  EXPECT_NEAR(predictor.Predict(now).pelvis_position[0], now.pelvis_position[0] + 0.00625 * 0.4, 1e-15);
+  EXPECT_TRUE(predictor.UpdateHorizon(WithMeasuredDelay(0)));  // plain lockstep: the torque delay alone
+  EXPECT_DOUBLE_EQ(predictor.horizon_s(), 0.003);
+  robot_state_t unmeasured = WithMeasuredDelay(9999);
+  unmeasured.transport_delay_measured = false;
+  EXPECT_TRUE(predictor.UpdateHorizon(unmeasured));
+  EXPECT_DOUBLE_EQ(predictor.horizon_s(), 0.0035);
+  EXPECT_FALSE(predictor.on_measured_delay());
+}
+
+TEST(StatePredictor, AConfiguredTransportDelayIgnoresTheMeasurement) {
+  DelayCompensationSettings configured = Settings(true, 3.0, 3.5);
+  configured.transport_delay_measured = false;
+  StatePredictor predictor(configured);
+  EXPECT_FALSE(predictor.UpdateHorizon(WithMeasuredDelay(200)));
+  EXPECT_DOUBLE_EQ(predictor.horizon_s(), 0.0065);
+  EXPECT_FALSE(predictor.on_measured_delay());
+  StatePredictor off(Settings(false, 3.0, 3.5));  // compensation off: no horizon whatever is measured
+  EXPECT_FALSE(off.UpdateHorizon(WithMeasuredDelay(2000)));
+  EXPECT_EQ(off.horizon_s(), 0.0);
+}
+
+// A measured delay beyond the limit of a useful prediction (a stalled link) is clamped to it.
+TEST(StatePredictor, TheMeasuredHorizonStopsAtTheLimit) {
+  StatePredictor predictor(Settings(true, 3.0, 0.5));
+  EXPECT_TRUE(predictor.UpdateHorizon(WithMeasuredDelay(400000)));
+  EXPECT_DOUBLE_EQ(predictor.horizon_s(), 1e-3 * kMaxPredictionHorizonMs);
+  EXPECT_TRUE(predictor.UpdateHorizon(WithMeasuredDelay(-7)));  // never shorter than the actuation delay
+  EXPECT_DOUBLE_EQ(predictor.horizon_s(), 0.003);
 }
 
 // The pelvis rate gain keeps its crossover-times-delay: halved when the horizon is twice the tuned delay, and
-// never raised above the configured gain for a shorter horizon; the other gains stay as configured.
-TEST(DelayScaledGains, ThePelvisRateGainShrinksWithTheHorizonBeyondItsTunedDelay) {
-  const ControllerConfig twice = ShippedWith(true, 4.0);  // 7 ms against the tuned 3.5 ms
-  const ControllerConfig scaled = WithDelayScaledGains(twice);
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_DOUBLE_EQ(scaled.gains.dr[i], 0.5 * twice.gains.dr[i]) << i;
-    EXPECT_EQ(scaled.gains.kr[i], twice.gains.kr[i]) << i;
-    EXPECT_EQ(scaled.gains.kd_com[i], twice.gains.kd_com[i]) << i;
-    EXPECT_EQ(scaled.gains.kp_com[i], twice.gains.kp_com[i]) << i;
-  }
-  const ControllerConfig tuned = ShippedWith(true, 0.5);  // 3.5 ms: the delay the gain was tuned at
-  EXPECT_EQ(WithDelayScaledGains(tuned).gains.dr, tuned.gains.dr);
-  const ControllerConfig shorter = ShippedWith(true, 0.0);  // 3 ms
-  EXPECT_EQ(WithDelayScaledGains(shorter).gains.dr, shorter.gains.dr);
-  const ControllerConfig off = ShippedWith(false, 4.0);  // no compensation: the config's gains
-  EXPECT_EQ(WithDelayScaledGains(off).gains.dr, off.gains.dr);
+// never raised above the configured gain for a shorter horizon.
+TEST(RateGainScale, ThePelvisRateGainShrinksWithTheHorizonBeyondItsTunedDelay) {
+  const DelayCompensationSettings on = Settings(true, 3.0, 0.5);
+  EXPECT_DOUBLE_EQ(RateGainScale(on, 0.007), 0.5);    // 7 ms against the tuned 3.5 ms
+  EXPECT_DOUBLE_EQ(RateGainScale(on, 0.0065), 3.5 / 6.5);
+  EXPECT_EQ(RateGainScale(on, 0.0035), 1.0);          // the delay the gain was tuned at
+  EXPECT_EQ(RateGainScale(on, 0.003), 1.0);           // shorter: the configured gain
+  EXPECT_EQ(RateGainScale(Settings(false, 3.0, 4.0), 0.007), 1.0);  // no compensation: the config's gains
 }
 
 }  // namespace

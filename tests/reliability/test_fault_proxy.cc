@@ -115,13 +115,13 @@ TEST(HeldCommand, TheLastCommandIsHeldFor10msThenTheTorquesAreZero) {
   last.command_seq = 77;
   last.mode = motor_command_t::MODE_TORQUE;
   for (int k = 0; k < 10; ++k) last.torque[k] = 10.0 + k;
-  const motor_command_t held = HeldCommand(last, 1'009'500, 2019);
+  const motor_command_t held = HeldCommand(last, 1'000'000, 1'009'500, 2019);
   EXPECT_EQ(held.mode, int8_t{motor_command_t::MODE_TORQUE});
   EXPECT_EQ(held.sample_seq, 2019);
-  EXPECT_EQ(held.utime, 1'009'500);
+  EXPECT_EQ(held.utime, 1'000'000);  // the time of the state behind it: 9.5 ms old
   EXPECT_EQ(held.torque[9], 19.0);
   EXPECT_LT(held.command_seq, 0);  // told apart from the controller's own
-  const motor_command_t zeroed = HeldCommand(last, 1'010'000, 2020);
+  const motor_command_t zeroed = HeldCommand(last, 1'000'000, 1'010'000, 2020);
   EXPECT_EQ(zeroed.mode, int8_t{motor_command_t::MODE_ZERO});
   for (double t : zeroed.torque) EXPECT_EQ(t, 0.0);
 }
@@ -154,7 +154,7 @@ TEST(LockstepAnswers, EachSampleIsAnsweredWithTheAnswerToTheNewestReleasedState)
   ASSERT_TRUE(a.has_value());
   EXPECT_FALSE(answers.awaiting());
   EXPECT_EQ(a->sample_seq, 10);
-  EXPECT_EQ(a->utime, 5000);
+  EXPECT_EQ(a->utime, 2000);  // state 4's time: the simulator sees the state behind it 3 ms old
   EXPECT_EQ(a->mode, int8_t{motor_command_t::MODE_TORQUE});
   EXPECT_EQ(a->torque[0], 2.0);
   EXPECT_LT(a->command_seq, 0);
@@ -199,7 +199,7 @@ TEST(LockstepAnswers, AResentSampleIsAnsweredAgainOrWithTheHeldCommand) {
   ASSERT_TRUE(held.has_value());
   EXPECT_FALSE(answers.awaiting());
   EXPECT_EQ(held->sample_seq, 11);
-  EXPECT_EQ(held->utime, 5500);
+  EXPECT_EQ(held->utime, 2000);  // the held answer to state 4, 4.5 ms old by now
   EXPECT_EQ(held->torque[0], 2.0);
   EXPECT_FALSE(answers.OnResend(3).has_value());  // a sample it never saw
 }

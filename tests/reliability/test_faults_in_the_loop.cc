@@ -140,13 +140,13 @@ TEST(FaultsInTheLoop, StandWithAYawGyroBiasStaysWithinTheStandingBounds) {
   EXPECT_LT(m["estimator_pelvis_orientation_rms_error"].as<double>(), 0.003);
 }
 
-// The shipped controller config with delay compensation switched on or off, for the delay cases: the known
-// transport delay is the added 3 ms (mean) and the stack's own 0.5 ms, the actuation delay the shipped one.
+// The shipped controller config with delay compensation switched on or off, for the delay cases. The transport
+// delay is the shipped one: measured by sim_bridge (the age of the state behind each acting command, in simulated
+// time) and carried to the controller on each state; nothing in the test says what the proxy adds.
 std::string ControllerConfigWithCompensation(bool enabled) {
   YAML::Node cfg = YAML::LoadFile(CSB_CONTROLLER_CONFIG);
   cfg["urdf_path"] = std::string(CSB_MODEL_DIR) + "/cassie_reduced.urdf";
   cfg["delay_compensation"]["enabled"] = enabled;
-  cfg["delay_compensation"]["transport_delay_ms"] = 3.5;
   const std::string path = ::testing::TempDir() + "controller_compensation_" + (enabled ? "on_" : "off_") +
                            std::to_string(getpid()) + ".yaml";
   std::ofstream(path) << cfg << "\n";
@@ -175,6 +175,24 @@ void ExpectEverySampleDelayed(const ScenarioRun& run, double seconds) {
               samples, 2);
 }
 
+// The controller predicted over the actuation delay plus the delay the link added, as sim_bridge measured it: its
+// horizon at the end of the run (the mean over the last 0.5 s) within half a millisecond (a sample) of
+// added_delay_ms + the shipped 3 ms actuation delay, and only the first samples, before anything was measured, on
+// the configured transport delay.
+void ExpectHorizonFromTheMeasuredDelay(const ScenarioRun& run, double added_delay_ms) {
+  if (!CompensationUnderTest()) return;
+  const YAML::Node controller = run.metrics["process_counters"]["controller"];
+  const YAML::Node sim = run.metrics["process_counters"]["sim_bridge"];
+  ASSERT_TRUE(controller.IsMap() && sim.IsMap());
+  const double horizon_ms = 1e-3 * controller["prediction_horizon_us"].as<double>();
+  std::printf("prediction horizon %.3f ms (sim_bridge's transport delay %.3f ms), %d ticks on the configured "
+              "delay\n", horizon_ms, 1e-3 * sim["transport_delay_us"].as<double>(),
+              controller["ticks_on_configured_transport_delay"].as<int>());
+  EXPECT_NEAR(horizon_ms, added_delay_ms + 3.0, 0.5);
+  EXPECT_NEAR(1e-3 * sim["transport_delay_us"].as<double>(), horizon_ms - 3.0, 0.1);
+  EXPECT_LT(controller["ticks_on_configured_transport_delay"].as<int>(), 40);  // 20 ms
+}
+
 // (g) A constant 3 ms added to every state message (6 samples; with the torque delay 6.5 ms from sample to
 // torque): standing, the pelvis holds its height within 3 cm (measured 0.0273 m) and the board stays within 5 mm
 // (1.2 mm, as without delay; the shipped rate gain rocked it by 2-4 cm, see docs/realtime.md).
@@ -183,6 +201,7 @@ TEST(FaultsInTheLoop, StandHoldsHeightWithA3msStateDelay) {
   ASSERT_TRUE(run.metrics.IsMap());
   ExpectEverySampleDelayed(run, 10);
   EXPECT_EQ(run.proxy["zeroed_commands"].as<int>(), 6);  // samples 0-5: no state has reached the controller yet
+  ExpectHorizonFromTheMeasuredDelay(run, 3.0);
   const YAML::Node& m = run.metrics;
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 10.0, 0.02);
@@ -198,6 +217,7 @@ TEST(FaultsInTheLoop, StandHoldsHeightWith3msDelayAnd1msJitter) {
   ASSERT_TRUE(run.metrics.IsMap());
   ExpectEverySampleDelayed(run, 10);
   EXPECT_GT(run.proxy["held_commands"].as<int>(), 100);  // the jitter left samples without a new state
+  ExpectHorizonFromTheMeasuredDelay(run, 3.0);  // 2 ms + the mean of the 0-2 ms jitter
   const YAML::Node& m = run.metrics;
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 10.0, 0.02);
@@ -212,6 +232,7 @@ TEST(FaultsInTheLoop, VelocityMeetsItsBoundsWith3msDelayAnd1msJitter) {
   const ScenarioRun run = RunDelayed("velocity", {}, "--delay-ms 2 --jitter-ms 2 --seed 1");
   ASSERT_TRUE(run.metrics.IsMap());
   ExpectEverySampleDelayed(run, 30);
+  ExpectHorizonFromTheMeasuredDelay(run, 3.0);
   const YAML::Node& m = run.metrics;
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 30.0, 0.02);

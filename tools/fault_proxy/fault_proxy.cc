@@ -41,13 +41,14 @@ int64_t MessageUtime(const uint8_t* data, int size) {
   return static_cast<int64_t>(v);
 }
 
-motor_command_t HeldCommand(const motor_command_t& last, int64_t utime, int64_t sample_seq) {
+motor_command_t HeldCommand(const motor_command_t& last, int64_t last_arrival_utime, int64_t utime,
+                            int64_t sample_seq) {
   motor_command_t held = last;
-  if (utime - last.utime >= kRobotInputTimeoutUs) {
+  if (utime - last_arrival_utime >= kRobotInputTimeoutUs) {
     held.mode = motor_command_t::MODE_ZERO;
     for (double& t : held.torque) t = 0.0;
+    held.utime = utime;
   }
-  held.utime = utime;
   held.sample_seq = sample_seq;
   held.command_seq = -1;  // not the controller's
   return held;
@@ -82,7 +83,9 @@ void FaultProxy::OnCommand(const lcm::ReceiveBuffer* buffer, const std::string&)
 void FaultProxy::AnswerLostState(const uint8_t* data, int size) {
   if (!options_.hold_commands || !have_command_) return;
   if (lost_state_.decode(data, 0, size) != size) return;
-  const motor_command_t held = HeldCommand(last_command_, lost_state_.utime, lost_state_.sample_seq);
+  // The controller's command reaches the robot about when its state was sampled: its timeout counts from there.
+  const motor_command_t held =
+      HeldCommand(last_command_, last_command_.utime, lost_state_.utime, lost_state_.sample_seq);
   if (held.mode == motor_command_t::MODE_ZERO) {
     ++counters_.zeroed_commands;
   } else {

@@ -54,9 +54,13 @@ struct ProxyCounters {
   int64_t resent_samples = 0;    // robot states of a sample the simulator resent (message-time delay)
 };
 
-// The robot's answer to a missing command at message time utime, given the last real one: the same command for
-// 10 ms, then zero torque. Its command_seq is -1: a command of the proxy's, not the controller's.
-motor_command_t HeldCommand(const motor_command_t& last, int64_t utime, int64_t sample_seq);
+// The robot's answer to a missing command at message time utime, given the last real one and the message time it
+// arrived at: the same command for 10 ms from its arrival, then zero torque. Its command_seq is -1: a command of
+// the proxy's, not the controller's. A held command keeps the last one's utime, the time of the state it was
+// computed from, so that the simulator sees how old the state behind the acting command is (sim_bridge's
+// transport delay measure); a zeroed one carries utime.
+motor_command_t HeldCommand(const motor_command_t& last, int64_t last_arrival_utime, int64_t utime,
+                            int64_t sample_seq);
 
 class FaultProxy {
  public:

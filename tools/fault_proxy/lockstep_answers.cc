@@ -5,7 +5,7 @@
 namespace csb::fault_proxy {
 
 motor_command_t LockstepAnswers::Held(int64_t seq, int64_t utime) const {
-  if (have_answer_) return HeldCommand(last_answer_, utime, seq);
+  if (have_answer_) return HeldCommand(last_answer_, last_answer_arrival_utime_, utime, seq);
   motor_command_t zero{};  // before the first answer the robot has no input: zero torque
   zero.utime = utime;
   zero.sample_seq = seq;
@@ -47,9 +47,11 @@ std::optional<motor_command_t> LockstepAnswers::OnCommand(const motor_command_t&
   if (awaited_state_seq_ < 0 || command.sample_seq < awaited_state_seq_) return std::nullopt;
   motor_command_t answer = command;
   answer.sample_seq = awaited_sample_seq_;
-  answer.utime = awaited_utime_;  // when the robot received it: its input timeout counts from here
+  // Its utime stays the time of the state it was computed from (the simulator measures the state's age by it);
+  // the robot's input timeout counts from when it received it, the awaited sample's time.
   answer.command_seq = -1;
   last_answer_ = answer;
+  last_answer_arrival_utime_ = awaited_utime_;
   have_answer_ = true;
   awaited_state_seq_ = -1;
   return Sent(answer);

@@ -37,6 +37,7 @@ class LockstepAnswers {
   motor_command_t last_sent_{};     // the last answer of any kind, for a resend
   bool have_sent_ = false;
   motor_command_t last_answer_{};   // the last controller answer relabelled for a sample (never a held one)
+  int64_t last_answer_arrival_utime_ = 0;  // message time the robot received it at
   bool have_answer_ = false;
   int64_t last_controller_seq_ = -1;
   int64_t awaited_state_seq_ = -1;  // the released state whose answer is awaited

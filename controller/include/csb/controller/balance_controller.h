@@ -51,6 +51,11 @@ class BalanceController {
   // Returns false when the solve failed and the previous torques were reused.
   bool Compute(const BalanceState& state, const BalanceReference& ref, BalanceOutput* out);
 
+  // The pelvis rate gain in use (config.gains.dr until set): the delay compensation lowers it for a longer
+  // prediction horizon (RateGainScale).
+  void SetPelvisRateGain(const Eigen::Vector3d& dr) { pelvis_rate_gain_ = dr; }
+  const Eigen::Vector3d& pelvis_rate_gain() const { return pelvis_rate_gain_; }
+
   const cassie_model::CassieKinematics& kinematics() const { return kin_; }
   double total_mass() const { return model_.total_mass(); }
 
@@ -60,6 +65,7 @@ class BalanceController {
 
   const ControllerConfig config_;
   const cassie_model::CassieModel& model_;
+  Eigen::Vector3d pelvis_rate_gain_;
   cassie_model::CassieKinematics kin_;
   cassie_model::CassieDynamics dyn_;
   qp::BalanceQpBuilder builder_;

@@ -50,12 +50,20 @@ struct SafetySettings {
   double damping_gain;            // N m s/rad, motor damping in damping mode
 };
 
+// The longest prediction horizon, actuation and transport delay together: a prediction that far is no help to a
+// balance loop. A measured transport delay is clamped to it.
+inline constexpr double kMaxPredictionHorizonMs = 50.0;
+
 // The delay between a sample and the torque it leads to at the joints, over which the controller predicts the
 // state before it solves (StatePredictor).
 struct DelayCompensationSettings {
   bool enabled;                   // off: the controller solves for the measured state
   double actuation_delay_ms;      // command to torque at the joints (the drives)
-  double transport_delay_ms;      // sample to command: the measured latency of the link and the stack
+  // Sample to command. Measured (transport_delay: measured): the bridge's figure carried on each robot state (the
+  // age of the state behind the acting command, docs/realtime.md), with transport_delay_ms the value until one is
+  // measured and whenever none is; configured: transport_delay_ms always.
+  bool transport_delay_measured;
+  double transport_delay_ms;
   // The sample-to-torque delay at which the pelvis rate gain balance.dr was tuned. A longer horizon scales dr by
   // this over the horizon (WithDelayScaledGains): the rate loop's phase lag at its crossover, crossover times delay,
   // stays what it was tuned at, where the prediction of positions alone leaves it to oscillate.

@@ -62,6 +62,8 @@ class ControllerNode {
   void DampWhileStale(int64_t now_us);
   void PublishDamping(int64_t sample_seq, int64_t utime, SafetyVerdict why);
   void SetState(int8_t state, const char* detail);
+  // The pelvis rate gain for the predictor's horizon, and the horizon in the status.
+  void FollowHorizonWithRateGain();
 
   lcm::LCM* lcm_;
   ControllerConfig config_;
@@ -81,6 +83,7 @@ class ControllerNode {
   int c_operator_expired_;  // times the last command taken outlived the timeout
   int c_paired_, c_unpaired_, c_stale_damping_, c_repeated_states_, c_answers_resent_;
   int c_operator_on_arrival_, c_operator_dropped_;  // operator commands taken when they came; dropped unheld
+  int c_horizon_us_, c_configured_delay_ticks_;  // the prediction horizon in use; ticks without a measured delay
 
   int8_t mode_;
   NodeTiming timing_;

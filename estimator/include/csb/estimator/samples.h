@@ -27,6 +27,8 @@ struct RobotSample {
   Eigen::Vector4d imu_orientation_wxyz{1.0, 0.0, 0.0, 0.0};  // used only to initialise roll and pitch
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();    // IMU frame (= pelvis axes), rad/s
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();   // specific force, IMU frame, m/s^2
+  bool transport_delay_measured = false;  // the bridge's transport delay measure, passed on to the controller
+  int32_t transport_delay_us = 0;
 };
 
 // One frame of the board's sensor node.
@@ -53,6 +55,8 @@ struct RobotState {
   std::array<bool, kNumContactPoints> foot_contact{};
   Eigen::Vector3d pelvis_position_std = Eigen::Vector3d::Zero();
   Eigen::Vector3d pelvis_velocity_std = Eigen::Vector3d::Zero();
+  bool transport_delay_measured = false;  // from the robot sample it was estimated from
+  int32_t transport_delay_us = 0;
 };
 
 // Estimated planar board state (fields of board_state_t).

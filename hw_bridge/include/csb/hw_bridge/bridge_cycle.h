@@ -54,6 +54,12 @@ class BridgeCycle {
   // One board CAN frame at now: true when it completed a sample, then in board_sensors().
   bool OnBoardFrame(const can_frame& frame, int64_t now);
 
+  // The bridge's transport delay measure, carried on the newest sample's robot output for the controller.
+  void SetTransportDelay(bool measured, int32_t delay_us) {
+    robot_output_.transport_delay_measured = measured;
+    robot_output_.transport_delay_us = measured ? delay_us : 0;
+  }
+
   EncodedMessage EncodeRobotOutput() { return Encode(robot_output_); }
   EncodedMessage EncodeBoardSensors() { return Encode(board_sensors_); }
 

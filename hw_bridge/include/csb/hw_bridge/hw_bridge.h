@@ -17,6 +17,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <csb/motor_command_t.hpp>
+#include <csb/transport_delay_window.h>
 
 #include "csb/hw_bridge/answer_latency.h"
 #include "csb/hw_bridge/bridge_cycle.h"
@@ -85,6 +86,9 @@ class HwBridge {
   HwBridgeTiming timing_;
   HwBridgeCounters counters_;
   AnswerLatency latency_;
+  // The controller's transport delay: the wall-clock latency of the answered samples, averaged over the last 0.5 s,
+  // carried on every robot output (the controller falls back to its configured delay when none is measured).
+  TransportDelayWindow transport_delay_;
   BridgeStatus status_;
 
   int64_t now_ = 0;  // monotonic time of the current poll pass, us: the message time of everything it produces

@@ -30,6 +30,7 @@ struct StatusInputs {
   LatencySummary answer_latency;
   bool board_attached;
   bool robot_live;  // a robot packet came recently
+  int64_t transport_delay_us = -1;  // the measure carried to the controller on each robot output; -1: none
 };
 
 // The status state for the supervisor's mode and the robot link.

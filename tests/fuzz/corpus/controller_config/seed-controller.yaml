@@ -38,6 +38,7 @@ safety:
 delay_compensation:
   enabled: false
   actuation_delay_ms: 3
+  transport_delay: measured
   transport_delay_ms: 0.5
   rate_gain_tuned_delay_ms: 3.5
 
