@@ -38,6 +38,7 @@ target_link_libraries(identify PRIVATE csb_identify CLI11::CLI11)
 install(TARGETS identify RUNTIME DESTINATION bin)
 
 add_subdirectory(fault_proxy)
+add_subdirectory(lcm_relay)
 add_subdirectory(operator)
 add_subdirectory(teleop)
 add_subdirectory(launcher)

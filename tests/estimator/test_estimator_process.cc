@@ -25,7 +25,7 @@
 namespace csb {
 namespace {
 
-constexpr char kUrl[] = "udpm://239.255.76.67:7667?ttl=0";
+constexpr const char* kUrl = channel::kDefaultLcmUrl;
 constexpr double kDuration = 20.0;  // simulated s
 constexpr double kSettle = 0.05;    // s: the first samples (filter start, drop onto the pads) are not compared
 // The scenario runner's push (100 N along the board for 0.1 s), at 6 s: the board then rolls at about 0.27 m/s.

@@ -23,6 +23,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <csb/cassie_joints.h>
+#include <csb/channels.h>
 #include <csb/monotonic_clock.h>
 #include <csb/process/child_process.h>
 
@@ -33,7 +34,7 @@
 namespace csb::hil {
 namespace {
 
-constexpr char kLcmUrl[] = "udpm://239.255.76.67:7667?ttl=0";
+constexpr const char* kLcmUrl = csb::channel::kDefaultLcmUrl;
 constexpr double kBalanceSeconds = 20.0;
 constexpr double kDampingMarginNm = 1.0;      // tau within this of -gain * speed (a recent speed): damping
 constexpr int kDampingSpeedWindowRows = 12;   // speeds of the last 6 ms: the torque was computed from one of them

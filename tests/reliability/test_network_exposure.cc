@@ -20,26 +20,19 @@
 namespace csb {
 namespace {
 
-// A socket in LCM's multicast group that reports the TTL of each datagram it receives.
+// Sockets on every port of LCM's multicast group that the default URL uses (mpudpm spreads the channels over
+// ports 7667 to 8166), reporting the TTL of each datagram they receive.
 class GroupListener {
  public:
+  static constexpr int kFirstPort = 7667, kPorts = 500;
+
   GroupListener() {
-    fd_ = socket(AF_INET, SOCK_DGRAM, 0);
-    const int one = 1;
-    setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-    setsockopt(fd_, SOL_SOCKET, SO_REUSEPORT, &one, sizeof one);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_port = htons(7667);
-    addr.sin_addr.s_addr = htonl(INADDR_ANY);
-    ok_ = bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
-    ip_mreq group{};
-    inet_pton(AF_INET, "239.255.76.67", &group.imr_multiaddr);
-    group.imr_interface.s_addr = htonl(INADDR_ANY);
-    ok_ = ok_ && setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &group, sizeof group) == 0;
-    ok_ = ok_ && setsockopt(fd_, IPPROTO_IP, IP_RECVTTL, &one, sizeof one) == 0;
+    ok_ = true;
+    for (int port = kFirstPort; port < kFirstPort + kPorts && ok_; ++port) ok_ = Listen(port);
   }
-  ~GroupListener() { close(fd_); }
+  ~GroupListener() {
+    for (const pollfd& p : fds_) close(p.fd);
+  }
   bool ok() const { return ok_; }
 
   // Receives for `seconds`; returns the count of datagrams per TTL seen.
@@ -47,30 +40,53 @@ class GroupListener {
     std::map<int, int> counts;
     const int64_t end = MonotonicMicros() + static_cast<int64_t>(seconds * 1e6);
     while (MonotonicMicros() < end) {
-      pollfd p{fd_, POLLIN, 0};
-      if (poll(&p, 1, 10) <= 0) continue;
-      char payload[65536], control[256];
-      iovec iov{payload, sizeof payload};
-      msghdr msg{};
-      msg.msg_iov = &iov;
-      msg.msg_iovlen = 1;
-      msg.msg_control = control;
-      msg.msg_controllen = sizeof control;
-      if (recvmsg(fd_, &msg, 0) < 0) continue;
-      for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c))
-        if (c->cmsg_level == IPPROTO_IP && c->cmsg_type == IP_TTL) ++counts[*reinterpret_cast<int*>(CMSG_DATA(c))];
+      if (poll(fds_.data(), fds_.size(), 10) <= 0) continue;
+      for (pollfd& p : fds_)
+        if (p.revents & POLLIN) Receive(p.fd, &counts);
     }
     return counts;
   }
 
  private:
-  int fd_ = -1;
+  bool Listen(int port) {
+    const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+    if (fd < 0) return false;
+    fds_.push_back({fd, POLLIN, 0});
+    const int one = 1;
+    setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    setsockopt(fd, SOL_SOCKET, SO_REUSEPORT, &one, sizeof one);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(port);
+    addr.sin_addr.s_addr = htonl(INADDR_ANY);
+    if (bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) return false;
+    ip_mreq group{};
+    inet_pton(AF_INET, "239.255.76.67", &group.imr_multiaddr);
+    group.imr_interface.s_addr = htonl(INADDR_ANY);
+    return setsockopt(fd, IPPROTO_IP, IP_ADD_MEMBERSHIP, &group, sizeof group) == 0 &&
+           setsockopt(fd, IPPROTO_IP, IP_RECVTTL, &one, sizeof one) == 0;
+  }
+
+  static void Receive(int fd, std::map<int, int>* counts) {
+    char payload[65536], control[256];
+    iovec iov{payload, sizeof payload};
+    msghdr msg{};
+    msg.msg_iov = &iov;
+    msg.msg_iovlen = 1;
+    msg.msg_control = control;
+    msg.msg_controllen = sizeof control;
+    if (recvmsg(fd, &msg, 0) < 0) return;
+    for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c))
+      if (c->cmsg_level == IPPROTO_IP && c->cmsg_type == IP_TTL) ++(*counts)[*reinterpret_cast<int*>(CMSG_DATA(c))];
+  }
+
+  std::vector<pollfd> fds_;
   bool ok_ = false;
 };
 
 TEST(NetworkExposure, TheDefaultLcmUrlIsMulticastWithTtlZero) {
   const std::string url = channel::kDefaultLcmUrl;
-  EXPECT_EQ(url.rfind("udpm://239.", 0), 0u) << url;  // 239/8: administratively scoped multicast
+  EXPECT_EQ(url.rfind("mpudpm://239.", 0), 0u) << url;  // 239/8: administratively scoped multicast
   EXPECT_NE(url.find("ttl=0"), std::string::npos) << url;
 }
 
@@ -99,7 +115,7 @@ TEST(NetworkExposure, ANonZeroTtlIsSeenWhenAsked) {
   ASSERT_TRUE(listener.ok()) << "cannot join the LCM group";
   const std::string dir = ::testing::TempDir() + "exposure_ttl1_" + std::to_string(getpid());
   process::ChildProcess controller(
-      {CSB_CONTROLLER_BIN, "--duration", "4", "--lcm-url", "udpm://239.255.76.67:7667?ttl=1"}, dir + "_controller.log");
+      {CSB_CONTROLLER_BIN, "--duration", "4", "--lcm-url", "mpudpm://239.255.76.67:7667?ttl=1"}, dir + "_controller.log");
   const std::map<int, int> counts = listener.TtlCounts(3.5);
   EXPECT_GE(counts.count(1) ? counts.at(1) : 0, 5);
   EXPECT_EQ(counts.count(0), 0u);

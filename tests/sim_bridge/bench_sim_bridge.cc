@@ -56,7 +56,7 @@ struct RunFigures {
 };
 
 RunFigures RunSimBridge(const std::string& scene, double duration, const std::vector<std::string>& mode) {
-  const char* url = "udpm://239.255.76.67:7667?ttl=0";
+  const char* url = csb::channel::kDefaultLcmUrl;
   lcm::LCM lcm(url);
   if (!lcm.good()) return {};
   Client client(&lcm);

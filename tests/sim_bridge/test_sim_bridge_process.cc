@@ -29,7 +29,7 @@ namespace {
 using process::ChildProcess;
 using process::ReadFile;
 
-constexpr char kUrl[] = "udpm://239.255.76.67:7667?ttl=0";
+constexpr const char* kUrl = channel::kDefaultLcmUrl;
 
 struct RunRecord {
   std::vector<int64_t> seq, utime;        // robot outputs in arrival order, duplicates removed

@@ -27,7 +27,7 @@ namespace {
 using process::ChildProcess;
 using process::ReadFile;
 
-constexpr char kUrl[] = "udpm://239.255.76.67:7667?ttl=0";
+constexpr const char* kUrl = channel::kDefaultLcmUrl;
 constexpr int64_t kHoldAtSeq = 400;  // 0.2 s: Cassie standing on the board, held up by the PD client
 
 struct Image {

@@ -46,3 +46,7 @@ set_tests_properties(tools.sweep_slurm tools.sweep_slurm.TablesMatchALocalRun PR
 # The tables of the Slurm sweep and of the local sweep match because lockstep runs are bit-identical run to run
 # (docs/realtime.md, "Lockstep determinism").
 csb_tools_test(tools.render test_render NETNS)
+
+# tools/lcm_relay: the stack's mpudpm traffic republished on udpm for Java's lcm-spy.
+csb_add_gtest(tools_lcm_relay_tests SOURCES test_lcm_relay.cc LIBS csb_lcm_relay csb_lcm_util csb_common NETNS
+  PREFIX tools.)

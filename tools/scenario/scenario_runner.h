@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <csb/channels.h>
+
 #include "run_metrics.h"
 #include "scenario.h"
 
@@ -16,7 +18,7 @@ struct RunnerOptions {
   std::string model_dir;       // models/
   std::string out_dir;         // report directory (created; refused when it holds anything, unless overwrite)
   bool overwrite = false;      // a report directory that holds files: the runner's own files in it replaced
-  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string lcm_url = channel::kDefaultLcmUrl;
   std::string controller_config;  // controller YAML; the scenario's mu is written into a copy of it
   std::string plot_script;     // python script that draws the report's figures; empty: no plots
   bool from_truth = false;     // development only: the estimator republishes ground truth

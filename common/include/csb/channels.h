@@ -13,7 +13,14 @@ inline constexpr char kControllerDebug[] = "CONTROLLER_DEBUG";   // controller_d
 inline constexpr char kGroundTruth[] = "SIM_GROUND_TRUTH";       // ground_truth_t, sim_bridge only
 inline constexpr char kStatusPrefix[] = "STATUS_";               // process_status_t, "STATUS_<process>"
 
-// LCM URL of the stack's default: multicast that never leaves the host (ttl=0).
-inline constexpr char kDefaultLcmUrl[] = "udpm://239.255.76.67:7667?ttl=0";
+// LCM URL of the stack's default: multicast that never leaves the host (ttl=0), over mpudpm, which spreads the
+// channels over ports 7667-8166 so that each process wakes only for the channels it subscribes to (udpm sends
+// every channel to one port and wakes every process for every message: docs/realtime.md, "Transport").
+inline constexpr char kDefaultLcmUrl[] = "mpudpm://239.255.76.67:7667?ttl=0";
+
+// Where tools/lcm-spy's relay (tools/lcm_relay) republishes the stack's traffic for Java's lcm-spy, which speaks
+// udpm only: a port outside the default URL's 7667-8166 (a host hands a multicast datagram to every socket bound
+// to its port, whatever the group).
+inline constexpr char kSpyLcmUrl[] = "udpm://239.255.76.67:7666?ttl=0";
 
 }  // namespace csb::channel

@@ -10,8 +10,10 @@ CONTROLLER_DEBUG = "CONTROLLER_DEBUG"   # controller_debug_t, controller
 GROUND_TRUTH = "SIM_GROUND_TRUTH"       # ground_truth_t, sim_bridge only
 STATUS_PREFIX = "STATUS_"               # process_status_t, "STATUS_<process>"
 
-# LCM URL of the stack's default: multicast that never leaves the host (ttl=0).
-DEFAULT_LCM_URL = "udpm://239.255.76.67:7667?ttl=0"
+# LCM URL of the stack's default: multicast that never leaves the host (ttl=0), with the channels spread over
+# ports 7667-8166 (mpudpm: each process wakes only for its own channels).
+DEFAULT_LCM_URL = "mpudpm://239.255.76.67:7667?ttl=0"
+MPUDPM_PORTS = 500  # how many ports from the first an mpudpm URL uses (LCM's default)
 
 # What a robot or the simulator and the operator produce: the inputs of the estimator and the controller. A replay
 # publishes only these, so that the fresh estimator and controller never hear the recorded ones' outputs.

@@ -12,7 +12,10 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
+from .channels import MPUDPM_PORTS
+
 LCM_BASE_PORT = 7667
+RUN_PORTS = 16  # ports of each run's mpudpm network, in blocks after the stack's 7667-8166
 # Metrics summarised per setting: the mean over the runs that completed upright (a fallen run's figures describe a
 # different run, and are reported apart: how many fell, and when); lists count by their largest item.
 SUMMARY_METRICS = ["speed_rms_error_last_10s", "heading_rms_error", "path_error_rms", "pelvis_height_error_max",
@@ -39,12 +42,19 @@ def plan(scenario, mus, noises, seeds, board_masses=(None,), speeds=(None,), slo
     return runs
 
 
+def run_lcm_url(index):
+    """Run `index`'s own LCM network: the stack's transport (mpudpm) on a block of ports of its own, so that runs
+    sharing a network namespace (netns off) never hear each other."""
+    first = LCM_BASE_PORT + MPUDPM_PORTS + RUN_PORTS * (index % 3000)
+    return f"mpudpm://239.255.76.67:{first}?ttl=0&nports={RUN_PORTS}"
+
+
 def job_line(run, out_dir, root, build, duration, netns=True, extra_args=()):
     """The shell line of one run: the scenario runner in its own network namespace (tests/run_in_netns.sh) and on
     its own LCM port, its output in the run's directory and its exit code in exit_code. Absolute paths only, so
     the line runs from any directory and on any host that has the same paths."""
     run_dir = os.path.join(os.path.abspath(out_dir), "runs", run["id"])
-    url = f"udpm://239.255.76.67:{LCM_BASE_PORT + 1 + run['index'] % 20000}?ttl=0"
+    url = run_lcm_url(run["index"])
     cmd = [os.path.join(build, "tools", "scenario"), run["scenario"], "--out", run_dir, "--seed", str(run["seed"]),
            "--lcm-url", url, "--no-plots", "--no-log", "--quiet", "--overwrite"]  # the run's dir holds sweep.log
     if netns:
