@@ -121,6 +121,8 @@ TEST(HeldCommand, TheLastCommandIsHeldFor10msThenTheTorquesAreZero) {
   EXPECT_EQ(held.utime, 1'000'000);  // the time of the state behind it: 9.5 ms old
   EXPECT_EQ(held.torque[9], 19.0);
   EXPECT_LT(held.command_seq, 0);  // told apart from the controller's own
+  // The timeout counts from the command's arrival, not from its state's time.
+  EXPECT_EQ(HeldCommand(last, 1'003'000, 1'012'500, 2025).mode, int8_t{motor_command_t::MODE_TORQUE});
   const motor_command_t zeroed = HeldCommand(last, 1'000'000, 1'010'000, 2020);
   EXPECT_EQ(zeroed.mode, int8_t{motor_command_t::MODE_ZERO});
   for (double t : zeroed.torque) EXPECT_EQ(t, 0.0);

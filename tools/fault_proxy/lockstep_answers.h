@@ -4,7 +4,9 @@
 // every sample as a robot behind the delayed link sees it: with the controller's answer to the newest state
 // released to it at that sample, or, when no new state was released (the delay, a gap of the jitter, a loss), with
 // the last answer held, its torques zero 10 ms after it (the robot's input timeout) and zero before any answer.
-// Answers carry command_seq -1, so that they are told apart from the controller's commands.
+// Answers carry command_seq -1, so that they are told apart from the controller's commands, and the utime of the
+// controller's command they pass on (the time of the state it was computed from), so that the simulator sees how
+// old the state behind each acting command is.
 #pragma once
 
 #include <cstdint>
