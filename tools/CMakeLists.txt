@@ -39,6 +39,7 @@ install(TARGETS identify RUNTIME DESTINATION bin)
 
 add_subdirectory(fault_proxy)
 add_subdirectory(lcm_relay)
+add_subdirectory(lcm_record)
 add_subdirectory(operator)
 add_subdirectory(teleop)
 add_subdirectory(launcher)

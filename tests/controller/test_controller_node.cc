@@ -113,6 +113,9 @@ TEST_F(ControllerNodeTest, OperatorCommandsWithImpossibleCountsAreCountedNotDeco
   const robot_state_t robot = StandingState(1);
   const board_state_t board = BoardStateOf(1);
   PublishRaw(channel::kOperatorCommand, Encode(Stand(robot.utime)));
+  // The commands are taken before the state is sent: over mpudpm each channel has its own socket, and LCM reads
+  // them in an order of its own.
+  ASSERT_EQ(node.Run(0.1), 0);
   std::vector<motor_command_t> commands;
   CheckedSubscription<motor_command_t> sub(&probe_, channel::kMotorCommand,
                                            [&commands](const motor_command_t& c) { commands.push_back(c); });

@@ -73,21 +73,29 @@ class Observer {
   Comparison result;
 
  private:
+  // Truth, robot state and board state of one sample are compared once all three have come: over mpudpm each
+  // channel has its own socket, so they arrive in any order.
   void OnTruth(const lcm::ReceiveBuffer*, const std::string&, const ground_truth_t* m) {
-    truth_[m->sample_seq] = *m;
-    if (truth_.size() > 200) truth_.erase(truth_.begin());
     if (!have_start_heading_) start_heading_ = m->board_planar[2];
     have_start_heading_ = true;
+    Keep(&truth_, m->sample_seq, *m);
   }
-  // The estimator publishes the board state, then the robot state of the same sample (the controller ticks on the
-  // robot state): the pair is compared when its second half comes, whichever that is.
   void OnRobotState(const lcm::ReceiveBuffer*, const std::string&, const robot_state_t* m) {
-    robot_ = *m;
-    if (board_.sample_seq == m->sample_seq && compared_seq_ != m->sample_seq) Compare(robot_, board_);
+    Keep(&robot_, m->sample_seq, *m);
   }
   void OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* m) {
-    board_ = *m;
-    if (robot_.sample_seq == m->sample_seq && compared_seq_ != m->sample_seq) Compare(robot_, board_);
+    Keep(&board_, m->sample_seq, *m);
+  }
+  template <typename T>
+  void Keep(std::map<int64_t, T>* messages, int64_t seq, const T& m) {
+    (*messages)[seq] = m;
+    if (messages->size() > 200) messages->erase(messages->begin());
+    const auto t = truth_.find(seq);
+    const auto r = robot_.find(seq);
+    const auto b = board_.find(seq);
+    if (t == truth_.end() || r == robot_.end() || b == board_.end()) return;
+    Compare(t->second, r->second, b->second);
+    truth_.erase(t), robot_.erase(r), board_.erase(b);
   }
   void OnStatus(const lcm::ReceiveBuffer*, const std::string&, const process_status_t* m) {
     if (!comparing_) return;
@@ -102,11 +110,7 @@ class Observer {
     }
   }
 
-  void Compare(const robot_state_t& est, const board_state_t& be) {
-    compared_seq_ = est.sample_seq;
-    const auto found = truth_.find(est.sample_seq);
-    if (found == truth_.end()) return;
-    const ground_truth_t& g = found->second;
+  void Compare(const ground_truth_t& g, const robot_state_t& est, const board_state_t& be) {
     const double t = 1e-6 * static_cast<double>(g.utime);
     comparing_ = t >= kSettle;
     if (!comparing_) return;
@@ -146,9 +150,8 @@ class Observer {
   }
 
   std::map<int64_t, ground_truth_t> truth_;
-  robot_state_t robot_{};
-  board_state_t board_{};
-  int64_t compared_seq_ = -1;
+  std::map<int64_t, robot_state_t> robot_;
+  std::map<int64_t, board_state_t> board_;
   bool comparing_ = false;
   bool have_start_heading_ = false;
   double start_heading_ = 0.0;
@@ -159,7 +162,10 @@ void Print(const char* name, const ErrorStats& s, const char* unit) {
 }
 
 TEST(EstimatorProcess, EstimatesTrackGroundTruthWhileTheControllerBalances) {
-  process::ChildProcess estimator({CSB_ESTIMATOR_BIN, "--lcm-url", kUrl}, "estimator_process_estimator.log");
+  // sim_bridge samples the board with every second robot sample; the estimator pairs the two by sample number as
+  // the scenario runner has it do (over mpudpm they arrive on separate sockets, in any order).
+  process::ChildProcess estimator({CSB_ESTIMATOR_BIN, "--lcm-url", kUrl, "--board-every", "2"},
+                                  "estimator_process_estimator.log");
   ASSERT_TRUE(estimator.started());
   process::ChildProcess controller({CSB_CONTROLLER_BIN, "--lcm-url", kUrl, "--mode", "stand"},
                                    "estimator_process_controller.log");

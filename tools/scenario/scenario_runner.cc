@@ -25,6 +25,7 @@
 #include <csb/yaml_file.h>
 #include <csb/lcm_util/checked_subscription.h>
 #include <csb/lcm_util/lcm_handle.h>
+#include <csb/lcm_util/log_recorder.h>
 #include <csb/lcm_util/status_publisher.h>
 #include <csb/process/child_process.h>
 
@@ -213,10 +214,6 @@ std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOpt
 std::vector<RunProcess> StartHelpers(const ScenarioSpec& spec, const RunnerOptions& o,
                                      const std::string& controller_config) {
   std::vector<RunProcess> helpers;
-  if (o.record_log)
-    helpers.push_back(Start("lcm-logger",
-                            {"/usr/bin/lcm-logger", "--lcm-url=" + o.lcm_url, "-q", "-f", o.out_dir + "/run.lcmlog"},
-                            o.out_dir));
   const bool faults = !o.fault_proxy_args.empty();
   if (faults) {
     std::vector<std::string> proxy = {o.build_dir + "/tools/fault_proxy/fault_proxy", "--lcm-url", o.lcm_url,
@@ -310,6 +307,13 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, R
     return kProcessFailed;
   }
   Operator op(&lcm, spec, &metrics);
+  // The runner records run.lcmlog itself: a separate lcm-logger was a process of three threads woken by every
+  // message of every channel, on two cores more CPU than the controller or the estimator (docs/realtime.md).
+  std::unique_ptr<LogRecorder> log;
+  if (o.record_log && !(log = LogRecorder::Open(&lcm, o.out_dir + "/run.lcmlog", StackChannels(), ".*", &error))) {
+    std::fprintf(stderr, "scenario: %s\n", error.c_str());
+    return kBadConfiguration;
+  }
 
   std::vector<RunProcess> helpers = StartHelpers(spec, o, controller_config);
   usleep(300000);  // let the subscribers join the group before the first sample
@@ -341,6 +345,7 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, R
   while (sim.child->Running()) {
     HandleAvailable(&lcm, 5);
     const int64_t now = MonotonicMicros();
+    if (log) log->FlushIfDue(now);
     if (!o.quiet && now - last_progress > 2000000) {
       last_progress = now;
       PrintProgress(spec, op);

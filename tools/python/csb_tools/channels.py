@@ -14,6 +14,8 @@ STATUS_PREFIX = "STATUS_"               # process_status_t, "STATUS_<process>"
 # ports 7667-8166 (mpudpm: each process wakes only for its own channels).
 DEFAULT_LCM_URL = "mpudpm://239.255.76.67:7667?ttl=0"
 MPUDPM_PORTS = 500  # how many ports from the first an mpudpm URL uses (LCM's default)
+# Where tools/lcm-spy's relay republishes the stack's traffic for Java's lcm-spy (udpm only), outside those ports.
+SPY_LCM_URL = "udpm://239.255.76.67:7666?ttl=0"
 
 # What a robot or the simulator and the operator produce: the inputs of the estimator and the controller. A replay
 # publishes only these, so that the fresh estimator and controller never hear the recorded ones' outputs.
