@@ -32,8 +32,8 @@ for setup in "sim" "robot --no-board"; do
     fail "installed launch $setup --print-plan exited $?"
   echo "$plan"
   [ "$(echo "$plan" | wc -l)" -ge 4 ] || fail "launch $setup: a plan of fewer than 4 processes"
-  # Every absolute path in the plan lies in the prefix (lcm-logger is Debian's, the run directory the caller's).
-  paths="$(echo "$plan" | tr ' =' '\n\n' | grep '^/' | grep -v -e '^/usr/bin/lcm-logger$' -e "^$out/")" || true
+  # Every absolute path in the plan lies in the prefix (the run directory is the caller's).
+  paths="$(echo "$plan" | tr ' =' '\n\n' | grep '^/' | grep -v -e "^$out/")" || true
   while read -r p; do
     [ -z "$p" ] && continue
     case "$p" in "$prefix"/*) [ -e "$p" ] || fail "launch $setup names $p, which is not installed" ;;

@@ -10,8 +10,8 @@ target_compile_definitions(csb_launch PRIVATE
   CSB_LAUNCH_SOURCE="${PROJECT_SOURCE_DIR}"
   CSB_LAUNCH_SIM_BRIDGE="$<TARGET_FILE:sim_bridge>" CSB_LAUNCH_HW_BRIDGE="$<TARGET_FILE:hw_bridge>"
   CSB_LAUNCH_ESTIMATOR="$<TARGET_FILE:estimator>" CSB_LAUNCH_CONTROLLER="$<TARGET_FILE:controller>"
-  CSB_LAUNCH_OPERATOR="$<TARGET_FILE:operator>")
-add_dependencies(csb_launch sim_bridge hw_bridge estimator controller operator)
+  CSB_LAUNCH_OPERATOR="$<TARGET_FILE:operator>" CSB_LAUNCH_LCM_RECORD="$<TARGET_FILE:lcm_record>")
+add_dependencies(csb_launch sim_bridge hw_bridge estimator controller operator lcm_record)
 
 # The robot's user PC: every process of both setups, the tools that drive and inspect them, their configs, the
 # models and lcm-spy with the stack's Java types. <prefix>/bin/csb_launch finds them beside itself.

@@ -6,7 +6,8 @@ namespace csb::launch {
 
 std::optional<std::vector<ProcessSpec>> MakePlan(const LaunchOptions& o, const Layout& l, std::string* error) {
   std::vector<ProcessSpec> plan;
-  // Debian's lcm-logger (1.3) takes the URL only in its long form: its short -l is not in its option string.
+  // tools/lcm_record, which subscribes to the stack's channels by name: over mpudpm lcm-logger's ".*" misses each
+  // channel's first messages. The URL in its long form, which Debian's lcm-logger (1.3) would take too.
   plan.push_back({"lcm_logger", {l.lcm_logger, "--lcm-url=" + o.lcm_url, o.run_dir + "/run.lcmlog"}, false});
   const ProcessSpec estimator = {
       "estimator", {l.estimator, "--config", l.estimator_config, "--urdf", l.urdf, "--lcm-url", o.lcm_url}};

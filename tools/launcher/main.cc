@@ -36,7 +36,6 @@ csb::launch::Layout FindLayout() {
   const std::string bin = SelfDir();
   const std::string share = bin + "/../share/cassie_snakeboard";
   csb::launch::Layout l;
-  l.lcm_logger = "/usr/bin/lcm-logger";
   if (access((bin + "/hw_bridge").c_str(), X_OK) == 0 && access((share + "/config").c_str(), R_OK) == 0) {
     l.bin_dir = bin;
     l.sim_bridge = bin + "/sim_bridge";
@@ -44,6 +43,7 @@ csb::launch::Layout FindLayout() {
     l.estimator = bin + "/estimator";
     l.controller = bin + "/controller";
     l.operator_radio = bin + "/operator";
+    l.lcm_logger = bin + "/lcm_record";
     l.model_dir = share + "/models";
     l.urdf = share + "/models/cassie_reduced.urdf";
     l.sim_config = share + "/config/sim_bridge.yaml";
@@ -58,6 +58,7 @@ csb::launch::Layout FindLayout() {
   l.estimator = CSB_LAUNCH_ESTIMATOR;
   l.controller = CSB_LAUNCH_CONTROLLER;
   l.operator_radio = CSB_LAUNCH_OPERATOR;
+  l.lcm_logger = CSB_LAUNCH_LCM_RECORD;
   l.model_dir = CSB_LAUNCH_SOURCE "/models";
   l.urdf = CSB_LAUNCH_SOURCE "/models/cassie_reduced.urdf";
   l.sim_config = CSB_LAUNCH_SOURCE "/sim_bridge/config/sim_bridge.yaml";
