@@ -58,7 +58,9 @@ int main(int argc, char** argv) {
   app.add_option("--lockstep-ahead", o.lockstep_ahead, "samples sim_bridge simulates ahead of the oldest "
                  "unanswered one (default: its torque delay; 0: one step per answer)")
       ->check(CLI::Range(0, 64));
-  app.add_option("--rt-priority", o.realtime_priority, "SCHED_FIFO priority of a real-time run (0: time-shared)")
+  app.add_option("--rt-priority", o.realtime_priority,
+                 "SCHED_FIFO priority of a real-time run's estimator and controller; sim_bridge runs 5 above, "
+                 "the runner 10 below (0: time-shared)")
       ->check(CLI::Range(0, 99));
   app.add_flag("--from-truth", o.from_truth, "development only: the estimator republishes ground truth");
   app.add_option("--lcm-url", o.lcm_url, "LCM URL");

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -112,6 +113,17 @@ std::string WriteControllerConfig(const RunnerOptions& o, const ScenarioSpec& sp
 // Real-time runs: the runner and every process it starts (they inherit it) under SCHED_FIFO, as on the robot's
 // computer. Without it, five processes on two cores miss about half of the 2 kHz deadlines to the time-sharing
 // scheduler; with it, under 1 %. Without the privilege the run goes on time-shared, and says so.
+// The priorities of a real-time run, as on the robot: the robot (sim_bridge) above the estimator and the
+// controller, which answer it, and the runner (the operator, the report and the log) below them, so that neither
+// its logging nor its report delays a sample or its answer. `base` is the estimator's and the controller's.
+struct RealtimePriorities {
+  int robot, loop, runner;
+};
+RealtimePriorities PrioritiesAround(int base) {
+  if (base <= 0) return {0, 0, 0};
+  return {std::min(base + 5, 99), base, std::max(base - 10, 1)};
+}
+
 void EnterRealtimeScheduling(int priority) {
   if (priority <= 0) return;
   sched_param param{};
@@ -281,7 +293,8 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, R
     std::fprintf(stderr, "scenario: no scene file '%s'\n", scene.c_str());
     return kBadConfiguration;
   }
-  if (o.realtime) EnterRealtimeScheduling(o.realtime_priority);
+  const RealtimePriorities priorities = PrioritiesAround(o.realtime ? o.realtime_priority : 0);
+  EnterRealtimeScheduling(priorities.loop);  // inherited by the estimator, the controller and the proxy
   MetricsAccumulator metrics(spec);
   // With obstacles sim_bridge writes the scene it simulates into the report: that is the scene of the run.
   metrics.SetSceneFile(spec.obstacles.empty() ? scene : o.out_dir + "/scene.xml");
@@ -338,7 +351,9 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, R
   op.PublishFor(0.0);
 
   const int64_t start_us = MonotonicMicros();
+  EnterRealtimeScheduling(priorities.robot);
   RunProcess sim = Start("sim_bridge", SimBridgeArgs(spec, o, scene), o.out_dir);
+  EnterRealtimeScheduling(priorities.runner);
   int64_t last_progress = start_us;
   bool stopped_after_fall = false;
   const RunProcess* failed = nullptr;

@@ -25,7 +25,8 @@ struct RunnerOptions {
   bool realtime = false;       // sim_bridge at the 2 kHz wall clock instead of lockstep
   std::string snakeboard_params;  // fitted model for the controller (tools/identify); empty: the config's
   int lockstep_ahead = -1;     // sim_bridge --lockstep-ahead; -1: its default (the torque delay)
-  int realtime_priority = 20;  // SCHED_FIFO priority of the whole run when real-time; 0: time-shared
+  int realtime_priority = 20;  // SCHED_FIFO priority of the estimator and the controller when real-time
+                               // (sim_bridge 5 above, the runner 10 below); 0: time-shared
   bool noise = true;
   bool record_log = true;
   bool quiet = false;
