@@ -120,6 +120,24 @@ TEST(FaultsInTheLoop, VelocityRidesOutA20msStateBlackoutAtSpeed) {
   EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.05);
 }
 
+// The controller predicted over the actuation delay plus the delay the link added, as sim_bridge measured it: its
+// horizon at the end of the run (the mean over the last 0.5 s) within half a millisecond (a sample) of
+// added_delay_ms + the shipped 3 ms actuation delay, and only the first samples, before anything was measured, on
+// the configured transport delay.
+void ExpectHorizonFromTheMeasuredDelay(const ScenarioRun& run, double added_delay_ms) {
+  if (!CompensationUnderTest()) return;
+  const YAML::Node controller = run.metrics["process_counters"]["controller"];
+  const YAML::Node sim = run.metrics["process_counters"]["sim_bridge"];
+  ASSERT_TRUE(controller.IsMap() && sim.IsMap());
+  const double horizon_ms = 1e-3 * controller["prediction_horizon_us"].as<double>();
+  std::printf("prediction horizon %.3f ms (sim_bridge's transport delay %.3f ms), %d ticks on the configured "
+              "delay\n", horizon_ms, 1e-3 * sim["transport_delay_us"].as<double>(),
+              controller["ticks_on_configured_transport_delay"].as<int>());
+  EXPECT_NEAR(horizon_ms, added_delay_ms + 3.0, 0.5);
+  EXPECT_NEAR(1e-3 * sim["transport_delay_us"].as<double>(), horizon_ms - 3.0, 0.1);
+  EXPECT_LT(controller["ticks_on_configured_transport_delay"].as<int>(), 40);  // 20 ms
+}
+
 // (f) A constant gyro bias of 0.05 rad/s about the pelvis's yaw axis on every robot output, while standing in
 // lockstep: the estimator's pelvis filter estimates the bias and holds the yaw by the feet's heading on the pads,
 // so Cassie stands within the standing bounds and the estimated orientation stays within a milliradian of the
@@ -138,6 +156,8 @@ TEST(FaultsInTheLoop, StandWithAYawGyroBiasStaysWithinTheStandingBounds) {
   // Measured 1.05 mrad with the merged stack (board samples at 1 kHz, noise drawn per published sample); 0.29 mrad
   // before. The bias is observable through the yaw only: the bound is about 3x the measurement.
   EXPECT_LT(m["estimator_pelvis_orientation_rms_error"].as<double>(), 0.003);
+  // No delay added: every sample answered from its own state, the horizon the torque delay alone (3.000 ms).
+  ExpectHorizonFromTheMeasuredDelay(run, 0.0);
 }
 
 // The shipped controller config with delay compensation switched on or off, for the delay cases. The transport
@@ -173,24 +193,6 @@ void ExpectEverySampleDelayed(const ScenarioRun& run, double seconds) {
   EXPECT_NEAR(run.proxy["delayed_answers"].as<double>() + run.proxy["held_commands"].as<double>() +
                   run.proxy["zeroed_commands"].as<double>(),
               samples, 2);
-}
-
-// The controller predicted over the actuation delay plus the delay the link added, as sim_bridge measured it: its
-// horizon at the end of the run (the mean over the last 0.5 s) within half a millisecond (a sample) of
-// added_delay_ms + the shipped 3 ms actuation delay, and only the first samples, before anything was measured, on
-// the configured transport delay.
-void ExpectHorizonFromTheMeasuredDelay(const ScenarioRun& run, double added_delay_ms) {
-  if (!CompensationUnderTest()) return;
-  const YAML::Node controller = run.metrics["process_counters"]["controller"];
-  const YAML::Node sim = run.metrics["process_counters"]["sim_bridge"];
-  ASSERT_TRUE(controller.IsMap() && sim.IsMap());
-  const double horizon_ms = 1e-3 * controller["prediction_horizon_us"].as<double>();
-  std::printf("prediction horizon %.3f ms (sim_bridge's transport delay %.3f ms), %d ticks on the configured "
-              "delay\n", horizon_ms, 1e-3 * sim["transport_delay_us"].as<double>(),
-              controller["ticks_on_configured_transport_delay"].as<int>());
-  EXPECT_NEAR(horizon_ms, added_delay_ms + 3.0, 0.5);
-  EXPECT_NEAR(1e-3 * sim["transport_delay_us"].as<double>(), horizon_ms - 3.0, 0.1);
-  EXPECT_LT(controller["ticks_on_configured_transport_delay"].as<int>(), 40);  // 20 ms
 }
 
 // (g) A constant 3 ms added to every state message (6 samples; with the torque delay 6.5 ms from sample to
