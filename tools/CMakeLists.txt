@@ -8,7 +8,7 @@ install(TARGETS pd_hold RUNTIME DESTINATION bin)
 
 add_library(csb_scenario scenario/scenario.cc scenario/contact_figures.cc scenario/run_metrics.cc
   scenario/report_directory.cc scenario/scenario_runner.cc scenario/speed_steps.cc scenario/scenario_spec_file.cc
-  scenario/mission_player.cc)
+  scenario/mission_player.cc scenario/sample_collator.cc)
 target_include_directories(csb_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
 target_link_libraries(csb_scenario PUBLIC csb_lcm_util csb_process csb_common csb_lcmtypes csb_path_planning
                       PRIVATE csb_yaml_file)

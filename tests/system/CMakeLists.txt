@@ -1,8 +1,9 @@
 # System tests (system.*): the scenario runner's figures and exits, whole scenarios, the riding envelope and paths
 # in lockstep simulation, and the controller's tick on the MuJoCo scene.
 
-# The report's figures and its directory, on synthetic inputs (no processes).
-csb_add_gtest(test_run_metrics SOURCES test_run_metrics.cc test_report_directory.cc LIBS csb_scenario yaml-cpp
+# The report's figures, its pairing of each sample's messages and its directory, on synthetic inputs (no processes).
+csb_add_gtest(test_run_metrics SOURCES test_run_metrics.cc test_sample_collator.cc test_report_directory.cc
+  LIBS csb_scenario yaml-cpp
   PREFIX system.)
 # The runner's exit codes: bad flags, a reused report directory, a failing process (a second or two each).
 csb_add_gtest(test_scenario_runner_exits SOURCES test_scenario_runner_exits.cc LIBS csb_process
@@ -70,8 +71,8 @@ if(NOT CSB_SANITIZE)
     PREFIX system.)
 endif()
 
-# Lockstep runs bit-identical over udpm on a quiet machine and over mpudpm under CPU load (two 2 s velocity runs).
+# Lockstep reports bit-identical over udpm on a quiet machine and over mpudpm under CPU load (two 2 s velocity runs).
 csb_add_gtest(test_lockstep_determinism SOURCES test_lockstep_determinism.cc LIBS csb_process yaml-cpp
   DEFINES CSB_SCENARIO="$<TARGET_FILE:scenario>" DEPENDS scenario
-  NETNS NAME system.determinism.TruthIsBitIdenticalUnderLoadAndOverOneSocketPerChannel
+  NETNS NAME system.determinism.ReportIsBitIdenticalUnderLoadAndOverOneSocketPerChannel
   FILTER_PREFIX LockstepDeterminism. PROPERTIES TIMEOUT 300)

@@ -1,12 +1,14 @@
-// Lockstep simulation is bit-identical run to run, whatever the machine's load and whatever the LCM transport: the
-// same short velocity run (riding, so the operator's commands matter) once on a quiet machine over udpm (one
+// A lockstep run's report is bit-identical run to run, whatever the machine's load and whatever the LCM transport:
+// the same short velocity run (riding, so the operator's commands matter) once on a quiet machine over udpm (one
 // socket, messages in publishing order) and once over mpudpm (one socket per channel, so a robot output may be
 // read before the board sample of the same step) with two busy loops of this test's own competing for the two
-// cores. The simulated truth of the report (timeseries.csv) must agree to the last printed digit.
+// cores. Every column of timeseries.csv (the truth, and the estimate, command and controller debug of each row's
+// own sample) and every figure of metrics.json but the wall-clock ones must agree to the last printed digit.
 #include <unistd.h>
 
 #include <fstream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,45 +21,21 @@
 namespace csb {
 namespace {
 
-// The columns of timeseries.csv that come from the simulator's ground truth (and the spec), not from messages the
-// runner samples as they arrive.
-const std::vector<std::string> kTruthColumns = {"t",        "x",        "y",        "theta",    "psi",
-                                                "phi_b",    "phi_f",    "speed",    "speed_d",  "heading_d",
-                                                "x_d",      "pelvis_z", "tilt",     "fr_true_0", "fr_true_1",
-                                                "fr_true_2", "fr_true_3"};
+// The figures of metrics.json that are wall-clock by nature (docs/tools.md); timeseries.csv has none.
+const std::set<std::string> kWallClockFigures = {"wall_time_s", "realtime_factor", "sample_to_command_latency_us",
+                                                 "messages_without_sample", "process_counters"};
 
 struct ReportedRun {
   YAML::Node metrics;
-  std::vector<std::string> truth_rows;  // the truth columns of each row, as printed
+  std::string header;
+  std::vector<std::string> rows;  // timeseries.csv, every column, as printed
 };
 
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
-  return cells;
-}
-
-std::vector<std::string> TruthRows(const std::string& csv_path) {
-  std::ifstream in(csv_path);
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = Split(line);
-  std::vector<size_t> columns;
-  for (const std::string& name : kTruthColumns) {
-    size_t i = 0;
-    while (i < header.size() && header[i] != name) ++i;
-    EXPECT_LT(i, header.size()) << "no column " << name << " in " << csv_path;
-    columns.push_back(i);
-  }
-  std::vector<std::string> rows;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = Split(line);
-    std::string row;
-    for (size_t c : columns) row += (c < cells.size() ? cells[c] : "?") + ",";
-    rows.push_back(row);
-  }
-  return rows;
+std::vector<std::string> Lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
 }
 
 ReportedRun RunVelocity(const std::string& tag, const std::string& lcm_url) {
@@ -70,7 +48,10 @@ ReportedRun RunVelocity(const std::string& tag, const std::string& lcm_url) {
   ReportedRun run;
   if (rc != 0) return run;
   run.metrics = YAML::LoadFile(out + "/metrics.json");
-  run.truth_rows = TruthRows(out + "/timeseries.csv");
+  std::vector<std::string> lines = Lines(out + "/timeseries.csv");
+  if (lines.empty()) return run;
+  run.header = lines.front();
+  run.rows.assign(lines.begin() + 1, lines.end());
   return run;
 }
 
@@ -103,7 +84,18 @@ void ExpectNothingTakenOnArrival(const YAML::Node& m, const std::string& run) {
   EXPECT_EQ(Counter(m, "sim_bridge", "lockstep_lost_answers"), 0) << run;
 }
 
-TEST(LockstepDeterminism, TruthIsBitIdenticalUnderLoadAndOverOneSocketPerChannel) {
+// The first cell of the row that differs, by its column name.
+std::string FirstDifference(const std::string& header, const std::string& a, const std::string& b) {
+  std::stringstream names(header), ca(a), cb(b);
+  for (std::string name, x, y; std::getline(names, name, ',');) {
+    std::getline(ca, x, ',');
+    std::getline(cb, y, ',');
+    if (x != y) return name + ": " + x + " against " + y;
+  }
+  return "(none)";
+}
+
+TEST(LockstepDeterminism, ReportIsBitIdenticalUnderLoadAndOverOneSocketPerChannel) {
   const ReportedRun quiet = RunVelocity("udpm", "udpm://239.255.76.67:7667?ttl=0");
   ReportedRun loaded;
   {
@@ -111,22 +103,40 @@ TEST(LockstepDeterminism, TruthIsBitIdenticalUnderLoadAndOverOneSocketPerChannel
     loaded = RunVelocity("mpudpm_loaded", "mpudpm://239.255.76.67:7667?ttl=0");
   }
   ASSERT_TRUE(quiet.metrics && loaded.metrics);
-  ASSERT_GE(quiet.truth_rows.size(), 200u);  // 2 s at the report's 100 Hz
-  ASSERT_EQ(loaded.truth_rows.size(), quiet.truth_rows.size());
+  ASSERT_GE(quiet.rows.size(), 200u);  // 2 s at the report's 100 Hz
+  ASSERT_EQ(loaded.header, quiet.header);
+  ASSERT_EQ(loaded.rows.size(), quiet.rows.size());
   int differing = 0;
-  for (size_t i = 0; i < quiet.truth_rows.size(); ++i) {
-    if (loaded.truth_rows[i] == quiet.truth_rows[i]) continue;
+  for (size_t i = 0; i < quiet.rows.size(); ++i) {
+    if (loaded.rows[i] == quiet.rows[i]) continue;
     if (differing++ == 0)
-      ADD_FAILURE() << "first differing row " << i << ":\n  udpm, quiet:    " << quiet.truth_rows[i]
-                    << "\n  mpudpm, loaded: " << loaded.truth_rows[i];
+      ADD_FAILURE() << "first differing row " << i << ", "
+                    << FirstDifference(quiet.header, quiet.rows[i], loaded.rows[i]) << ":\n  udpm, quiet:    "
+                    << quiet.rows[i] << "\n  mpudpm, loaded: " << loaded.rows[i];
   }
-  EXPECT_EQ(differing, 0) << "rows of " << quiet.truth_rows.size();
-  for (const char* figure : {"pelvis_height_error_max", "board_displacement_max", "lateral_drift_max"})
-    EXPECT_EQ(loaded.metrics[figure].as<std::string>(), quiet.metrics[figure].as<std::string>()) << figure;
+  EXPECT_EQ(differing, 0) << "rows of " << quiet.rows.size();
+  // Every figure but the wall-clock ones, the estimator's and the pairing's counts included.
+  int compared = 0;
+  for (const auto& figure : quiet.metrics) {
+    const std::string name = figure.first.as<std::string>();
+    if (kWallClockFigures.count(name)) continue;
+    ++compared;
+    const YAML::Node other = loaded.metrics[name];
+    EXPECT_TRUE(other.IsDefined()) << name << " missing over mpudpm";
+    if (other.IsDefined()) {
+      EXPECT_EQ(YAML::Dump(other), YAML::Dump(figure.second)) << name;
+    }
+  }
+  EXPECT_GE(compared, 40);
+  EXPECT_EQ(loaded.metrics.size(), quiet.metrics.size());
+  EXPECT_FALSE(quiet.metrics["estimator_speed_rms_error"].IsNull());
+  const YAML::Node collation = loaded.metrics["collation"];
+  EXPECT_EQ(collation["samples"].as<int>(), 4001);
+  for (const char* part : {"without_robot_estimate", "without_board_estimate", "without_command", "without_debug"})
+    EXPECT_EQ(collation[part].as<int>(), 0) << part;
   EXPECT_EQ(loaded.metrics["simulated_steps"].as<int>(), 4000);
-  // The runner saw every sample's truth (a lost one would shift its peaks, not the simulation).
-  EXPECT_GE(quiet.metrics["truth_samples"].as<int>(), 4001);
-  EXPECT_GE(loaded.metrics["truth_samples"].as<int>(), 4001);
+  // The runner saw every sample's truth once (a lost one would shift its peaks, not the simulation).
+  EXPECT_EQ(quiet.metrics["truth_samples"].as<int>(), 4001);
   EXPECT_FALSE(loaded.metrics["fell"].as<bool>());
   ExpectNothingTakenOnArrival(quiet.metrics, "udpm, quiet");
   ExpectNothingTakenOnArrival(loaded.metrics, "mpudpm, loaded");

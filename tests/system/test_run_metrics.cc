@@ -1,6 +1,13 @@
 // The scenario report's figures on synthetic message streams: peaks between two report samples are caught, QP
 // failures are counted apart from fallbacks, a fall splits the figures, windows that never happened are null.
+#include <unistd.h>
+
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -17,9 +24,12 @@ constexpr int64_t kTickUs = 500;  // 2 kHz
 
 // Cassie upright on a board rolling at `speed` along its heading theta, all four points loaded with 100 N and a
 // tangential force giving the friction ratio `ratio`.
+int64_t SeqAt(int64_t utime) { return utime / kTickUs; }
+
 ground_truth_t Truth(int64_t utime, double speed, double ratio = 0.1, double theta = M_PI / 2) {
   ground_truth_t t{};
   t.utime = utime;
+  t.sample_seq = SeqAt(utime);
   t.pelvis_position[2] = 1.0;
   t.pelvis_orientation[0] = 1.0;
   t.board_planar[2] = theta;
@@ -36,6 +46,7 @@ ground_truth_t Truth(int64_t utime, double speed, double ratio = 0.1, double the
 controller_debug_t Debug(int64_t utime, int8_t qp_status = 0, double ratio = 0.2, double fn = 50.0) {
   controller_debug_t d{};
   d.utime = utime;
+  d.sample_seq = SeqAt(utime);
   d.qp_status = qp_status;
   for (int i = 0; i < 4; ++i) d.friction_ratio[i] = ratio, d.normal_force[i] = fn;
   return d;
@@ -44,6 +55,7 @@ controller_debug_t Debug(int64_t utime, int8_t qp_status = 0, double ratio = 0.2
 motor_command_t Command(int64_t utime, double torque_ratio) {
   motor_command_t c{};
   c.utime = utime;
+  c.sample_seq = SeqAt(utime);
   for (int k = 0; k < kNumMotors; ++k) c.torque[k] = torque_ratio * kMotorTorqueLimit[k];
   return c;
 }
@@ -176,6 +188,110 @@ TEST(RunMetrics, FiguresOfAMessageThatNeverCameAreNull) {
   EXPECT_TRUE(j["torque_limit_ratio_max"].IsNull());
   EXPECT_EQ(j["debug_messages"].as<int>(), 0);
   EXPECT_NEAR(j["normal_force_min_true"].as<double>(), 100.0, 1e-9);
+}
+
+// timeseries.csv as column name -> cells, as printed.
+std::map<std::string, std::vector<std::string>> ReadColumns(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    rows.push_back(cells);
+  }
+  std::map<std::string, std::vector<std::string>> columns;
+  for (size_t r = 1; r < rows.size(); ++r)
+    for (size_t c = 0; c < rows[0].size(); ++c) columns[rows[0][c]].push_back(c < rows[r].size() ? rows[r][c] : "?");
+  return columns;
+}
+
+// A lockstep-like stream: the truth of sample k + 6 comes before the estimates, command and debug of sample k, and
+// every part names its sample in its values (board x, the estimate's offset from it, torque, lean).
+void PlayAhead(MetricsAccumulator* m, int64_t samples, int64_t lost_command_seq) {
+  constexpr int64_t kAhead = 6;
+  auto truth = [](int64_t k) {
+    ground_truth_t t = Truth(k * kTickUs, 0.5);
+    t.board_planar[0] = 0.001 * k;
+    return t;
+  };
+  for (int64_t k = 0; k < kAhead; ++k) m->OnTruth(truth(k));
+  for (int64_t k = 0; k < samples; ++k) {
+    if (k + kAhead < samples) m->OnTruth(truth(k + kAhead));
+    board_state_t b{};
+    b.sample_seq = k;
+    b.x = 0.001 * k + 0.01;
+    b.y = 0.0;
+    b.theta = M_PI / 2;
+    b.speed = 0.5 + 0.02;
+    robot_state_t r{};
+    r.sample_seq = k;
+    r.pelvis_orientation[0] = 1.0;
+    m->OnBoardEstimate(b);
+    m->OnRobotEstimate(r);
+    motor_command_t c = Command(k * kTickUs, 0.0);
+    c.torque[0] = 0.01 * k;
+    if (k != lost_command_seq) m->OnCommand(c);
+    controller_debug_t d = Debug(k * kTickUs);
+    d.lean_angle = 1e-5 * k;
+    m->OnDebug(d);
+  }
+}
+
+std::string Printed(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+TEST(RunMetrics, EachRowTakesTheEstimateCommandAndDebugOfItsOwnSample) {
+  const std::string csv = ::testing::TempDir() + "paired_rows_" + std::to_string(getpid()) + ".csv";
+  MetricsAccumulator m(Velocity(1.0));
+  ASSERT_TRUE(m.OpenCsv(csv));
+  PlayAhead(&m, 2000, 20 * 40);  // the command of the row at 0.4 s is lost
+  m.Finish(1.0);
+  auto columns = ReadColumns(csv);
+  ASSERT_EQ(columns["t"].size(), 100u);  // 1 s of 10 ms rows
+  for (size_t row = 0; row < 100; ++row) {
+    const int64_t k = static_cast<int64_t>(row) * 20;
+    EXPECT_EQ(columns["x"][row], Printed("%.5f", 0.001 * k)) << row;
+    EXPECT_EQ(columns["est_x"][row], Printed("%.5f", 0.001 * k + 0.01)) << "row " << row;
+    EXPECT_EQ(columns["lean"][row], Printed("%.5f", 1e-5 * k)) << "row " << row;
+    if (row == 40) {
+      for (int motor = 0; motor < kNumMotors; ++motor)
+        EXPECT_EQ(columns["tau_" + std::to_string(motor)][row], "") << "row 40 had no command, motor " << motor;
+    } else {
+      EXPECT_EQ(columns["tau_0"][row], Printed("%.3f", 0.01 * k)) << "row " << row;
+    }
+  }
+  EXPECT_EQ(m.collation().samples, 2000);
+  EXPECT_EQ(m.collation().without_command, 1);
+  EXPECT_EQ(m.collation().without_robot_estimate + m.collation().without_board_estimate, 0);
+  // The estimate judged against its own sample's truth: the speed offset exactly, the position 0.01 m.
+  EXPECT_NEAR(m.metrics().estimator_speed_rms_error.value(), 0.02, 1e-12);
+  EXPECT_NEAR(m.metrics().estimator_position_drift.value(), 0.01, 1e-12);
+  const YAML::Node j = YAML::Load(m.ToJson());
+  EXPECT_EQ(j["collation"]["without_command"].as<int>(), 1);
+  EXPECT_EQ(j["commands"].as<int>(), 1999);
+  std::remove(csv.c_str());
+}
+
+TEST(RunMetrics, RowsWhoseEstimatesNeverCameHaveEmptyCellsAndNoEstimatorFigures) {
+  const std::string csv = ::testing::TempDir() + "unpaired_rows_" + std::to_string(getpid()) + ".csv";
+  MetricsAccumulator m(Velocity(1.0));
+  ASSERT_TRUE(m.OpenCsv(csv));
+  Play(&m, 0, 1.0, 0.5);  // truth, commands and debug, no estimate
+  m.Finish(1.0);
+  auto columns = ReadColumns(csv);
+  ASSERT_EQ(columns["est_speed"].size(), 100u);
+  for (const std::string& cell : columns["est_speed"]) EXPECT_EQ(cell, "");
+  EXPECT_NE(columns["tau_9"][50], "");
+  EXPECT_EQ(m.collation().without_board_estimate, 2000);
+  const YAML::Node j = YAML::Load(m.ToJson());
+  EXPECT_TRUE(j["estimator_speed_rms_error"].IsNull());
+  EXPECT_TRUE(j["estimator_pelvis_velocity_rms_error"].IsNull());
+  std::remove(csv.c_str());
 }
 
 TEST(RunMetrics, SpeedIsSignedAlongTheBoardsHeading) {

@@ -68,7 +68,10 @@ bool MetricsAccumulator::OpenCsv(const std::string& path) {
   return true;
 }
 
-void MetricsAccumulator::OnTruth(const ground_truth_t& t) {
+// One sample, whole: its truth judged, then the command and debug that answer it, each against the part of the run
+// (upright or after the fall) that its truth belongs to.
+void MetricsAccumulator::OnSample(const CollatedSample& s) {
+  const ground_truth_t& t = *s.truth;
   if (!started_) {
     started_ = true;
     x0_ = t.board_planar[0];
@@ -78,21 +81,14 @@ void MetricsAccumulator::OnTruth(const ground_truth_t& t) {
   }
   m_.sim_time_s = t.utime * 1e-6;
   DetectFall(t);
-  ContactsAt(t.utime).OnTruth(t);
+  ContactFiguresAccumulator& contacts = ContactsAt(t.utime);
+  contacts.OnTruth(t);
+  if (s.command) contacts.OnCommand(*s.command);
+  if (s.debug) contacts.OnDebug(*s.debug);
   if (t.utime < next_sample_us_) return;
   // The grid is of simulated time from the first sample: a lost message does not shift every later row.
   while (next_sample_us_ <= t.utime) next_sample_us_ += kSamplePeriodUs;
-  Sample(t);
-}
-
-void MetricsAccumulator::OnDebug(const controller_debug_t& d) {
-  debug_ = d;
-  ContactsAt(d.utime).OnDebug(d);
-}
-
-void MetricsAccumulator::OnCommand(const motor_command_t& c) {
-  command_ = c;
-  ContactsAt(c.utime).OnCommand(c);
+  Sample(s);
 }
 
 // Judged on the pelvis above the board, not above the world's origin: on a slope the ground itself falls away.
@@ -111,7 +107,8 @@ void MetricsAccumulator::DetectFall(const ground_truth_t& t) {
   }
 }
 
-void MetricsAccumulator::Sample(const ground_truth_t& t) {
+void MetricsAccumulator::Sample(const CollatedSample& s) {
+  const ground_truth_t& t = *s.truth;
   const double time = t.utime * 1e-6;
   const double x = t.board_planar[0], y = t.board_planar[1], theta = t.board_planar[2];
   const double speed = SignedBoardSpeed(t);
@@ -119,7 +116,7 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
   const double heading_d = DesiredHeading(spec_, time, &rate);
   const double x_d =
       spec_.path_kind == PathKind::kPaperLobes ? DesiredLateral(spec_, y, &slope, &second) : x0_;
-  WriteCsvRow(t, speed, heading_d, x_d);
+  WriteCsvRow(s, speed, heading_d, x_d);
   if (m_.fell) return;  // what follows judges the run: it stops at the fall
 
   m_.pelvis_height_error_max =
@@ -151,19 +148,21 @@ void MetricsAccumulator::Sample(const ground_truth_t& t) {
     for (const Obstacle& o : spec_.obstacles) passed = passed && y > o.y + o.radius + kBoardHalfLength;
     m_.obstacles_passed = passed;
   }
-  SampleEstimates(t, speed);
+  SampleEstimates(s, speed);
 }
 
-void MetricsAccumulator::SampleEstimates(const ground_truth_t& t, double speed) {
-  if (have_est_) {
-    const double eh = WrapAngle(board_est_.theta - t.board_planar[2]), es = board_est_.speed - speed;
+// The estimates made from this very sample against its truth; a sample whose estimate never came is left out.
+void MetricsAccumulator::SampleEstimates(const CollatedSample& s, double speed) {
+  const ground_truth_t& t = *s.truth;
+  if (const board_state_t* b = s.board_estimate) {
+    const double eh = WrapAngle(b->theta - t.board_planar[2]), es = b->speed - speed;
     est_heading_sq_ += eh * eh, est_speed_sq_ += es * es, ++n_est_;
-    m_.estimator_position_drift = std::hypot(board_est_.x - t.board_planar[0], board_est_.y - t.board_planar[1]);
+    m_.estimator_position_drift = std::hypot(b->x - t.board_planar[0], b->y - t.board_planar[1]);
   }
-  if (have_robot_est_) {
+  if (const robot_state_t* r = s.robot_estimate) {
     double dv2 = 0;
-    for (int k = 0; k < 3; ++k) dv2 += std::pow(robot_est_.pelvis_velocity[k] - t.pelvis_velocity[k], 2);
-    const double* a = robot_est_.pelvis_orientation;
+    for (int k = 0; k < 3; ++k) dv2 += std::pow(r->pelvis_velocity[k] - t.pelvis_velocity[k], 2);
+    const double* a = r->pelvis_orientation;
     const double* b = t.pelvis_orientation;
     const double dot = std::fabs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
     const double angle = 2.0 * std::acos(std::min(1.0, dot));
@@ -173,21 +172,37 @@ void MetricsAccumulator::SampleEstimates(const ground_truth_t& t, double speed) 
   }
 }
 
-void MetricsAccumulator::WriteCsvRow(const ground_truth_t& t, double speed, double heading_d, double x_d) {
+// Cells of a message that never came are left empty, never filled from another sample.
+void MetricsAccumulator::WriteCsvRow(const CollatedSample& s, double speed, double heading_d, double x_d) {
   if (!csv_) return;
+  const ground_truth_t& t = *s.truth;
   const double time = t.utime * 1e-6;
-  std::fprintf(csv_, "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", time,
-               t.board_planar[0], t.board_planar[1], t.board_planar[2], t.board_planar[3], t.board_planar[4],
-               t.board_planar[5], speed, IsRiding(spec_) ? DesiredSpeed(spec_, time) : 0.0, heading_d, x_d,
-               t.pelvis_position[2], Tilt(t.pelvis_orientation), board_est_.x, board_est_.y, board_est_.theta,
-               board_est_.speed);
+  std::fprintf(csv_, "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f,%.5f,%.5f,%.5f,%.5f", time, t.board_planar[0],
+               t.board_planar[1], t.board_planar[2], t.board_planar[3], t.board_planar[4], t.board_planar[5], speed,
+               IsRiding(spec_) ? DesiredSpeed(spec_, time) : 0.0, heading_d, x_d, t.pelvis_position[2],
+               Tilt(t.pelvis_orientation));
+  if (const board_state_t* b = s.board_estimate) {
+    std::fprintf(csv_, ",%.5f,%.5f,%.5f,%.5f", b->x, b->y, b->theta, b->speed);
+  } else {
+    std::fprintf(csv_, ",,,,");
+  }
   const std::array<double, 4>& ratio = (m_.fell ? after_fall_ : upright_).last_true_ratio();
   for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", ratio[i]);
-  for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", debug_.friction_ratio[i]);
-  for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.2f", debug_.normal_force[i]);
-  std::fprintf(csv_, ",%.5f,%.5f,%.5f,%.5f,%d", debug_.lean_angle, debug_.gait_amplitude, debug_.gait_offset,
-               debug_.turn_curvature, m_.fell ? 1 : 0);
-  for (int k = 0; k < kNumMotors; ++k) std::fprintf(csv_, ",%.3f", command_.torque[k]);
+  if (const controller_debug_t* d = s.debug) {
+    for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", d->friction_ratio[i]);
+    for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.2f", d->normal_force[i]);
+    std::fprintf(csv_, ",%.5f,%.5f,%.5f,%.5f", d->lean_angle, d->gait_amplitude, d->gait_offset, d->turn_curvature);
+  } else {
+    std::fprintf(csv_, ",,,,,,,,,,,,");
+  }
+  std::fprintf(csv_, ",%d", m_.fell ? 1 : 0);
+  for (int k = 0; k < kNumMotors; ++k) {
+    if (s.command) {
+      std::fprintf(csv_, ",%.3f", s.command->torque[k]);
+    } else {
+      std::fprintf(csv_, ",");
+    }
+  }
   std::fprintf(csv_, "\n");
 }
 
@@ -225,6 +240,7 @@ void MetricsAccumulator::FinishSpeedWindow() {
 }
 
 void MetricsAccumulator::Finish(double wall_time_s) {
+  collator_.Flush();
   m_.wall_time_s = wall_time_s;
   m_.realtime_factor = wall_time_s > 0 ? m_.sim_time_s / wall_time_s : 0;
   m_.speed_rms_error_after_rise = Rms(speed_sq_after_rise_, n_after_rise_);
@@ -281,6 +297,19 @@ std::string MetricsAccumulator::LatencyJson() const {
   return o.str();
 }
 
+// How each sample's parts were paired by sample_seq (sample_collator.h): every count is 0 but samples in a lockstep
+// run that lost nothing.
+std::string MetricsAccumulator::CollationJson() const {
+  const CollationCounts& c = collator_.counts();
+  std::ostringstream o;
+  o << "{\"samples\": " << c.samples << ", \"without_robot_estimate\": " << c.without_robot_estimate
+    << ", \"without_board_estimate\": " << c.without_board_estimate << ", \"without_command\": " << c.without_command
+    << ", \"without_debug\": " << c.without_debug << ", \"damping_answers\": " << c.damping_answers
+    << ", \"repeated_messages\": " << c.repeated_messages << ", \"late_messages\": " << c.late_messages
+    << ", \"without_truth\": " << c.without_truth << "}";
+  return o.str();
+}
+
 std::string MetricsAccumulator::ToJson() const {
   std::ostringstream o;
   o.precision(6);
@@ -334,6 +363,10 @@ std::string MetricsAccumulator::ToJson() const {
   field("estimator_pelvis_velocity_rms_error", m_.estimator_pelvis_velocity_rms_error);
   field("estimator_pelvis_velocity_max_error", m_.estimator_pelvis_velocity_max_error);
   field("estimator_pelvis_orientation_rms_error", m_.estimator_pelvis_orientation_rms_error);
+  o << "  \"collation\": " << CollationJson() << ",\n";
+  // The controller's stale-state damping (seq -1) after the simulation stopped, for as long as the runner went on
+  // listening: a wall-clock figure.
+  field("messages_without_sample", collator_.counts().messages_without_sample);
   field("late_commands", m_.late_commands);
   field("realtime_overruns", m_.realtime_overruns);
   field("missed_deadlines", m_.missed_deadlines);

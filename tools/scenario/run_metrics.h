@@ -1,7 +1,9 @@
 // Everything a scenario run is judged by, from the ground truth, the estimates and the controller's debug output:
-// peaks and counts on every message (contact_figures.h), tracking figures on 10 ms samples; written as
-// metrics.json and a CSV time series. After a fall the judged figures stop at the fall time and what came after
-// is reported apart; a figure whose window never happened is absent (null), never a sentinel number.
+// peaks and counts on every sample (contact_figures.h), tracking figures on 10 ms samples; written as
+// metrics.json and a CSV time series. Each sample's estimate, command and debug are the ones that carry its
+// sample_seq (sample_collator.h), so a lockstep report is the same whatever order the messages arrive in. After a
+// fall the judged figures stop at the fall time and what came after is reported apart; a figure whose window never
+// happened, or a cell whose message never came, is absent (null, an empty CSV cell), never a sentinel number.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +21,7 @@
 #include <csb/robot_state_t.hpp>
 
 #include "contact_figures.h"
+#include "sample_collator.h"
 #include <csb/path_planning/path.h>
 
 #include "scenario.h"
@@ -66,17 +69,22 @@ struct RunMetrics {
 class MetricsAccumulator {
  public:
   explicit MetricsAccumulator(const ScenarioSpec& spec);
+  MetricsAccumulator(const MetricsAccumulator&) = delete;  // the collator calls back into this object
+  MetricsAccumulator& operator=(const MetricsAccumulator&) = delete;
   void SetSceneFile(const std::string& path) { m_.scene_file = path; }
-  void OnTruth(const ground_truth_t& t);
-  void OnDebug(const controller_debug_t& d);
-  void OnCommand(const motor_command_t& c);
-  void OnBoardEstimate(const board_state_t& b) { board_est_ = b; have_est_ = true; }
-  void OnRobotEstimate(const robot_state_t& r) { robot_est_ = r; have_robot_est_ = true; }
+  // The messages of the run as they arrive, in any order; each is taken with the sample it names.
+  void OnTruth(const ground_truth_t& t) { collator_.OnTruth(t); }
+  void OnDebug(const controller_debug_t& d) { collator_.OnDebug(d); }
+  void OnCommand(const motor_command_t& c) { collator_.OnCommand(c); }
+  void OnBoardEstimate(const board_state_t& b) { collator_.OnBoardEstimate(b); }
+  void OnRobotEstimate(const robot_state_t& r) { collator_.OnRobotEstimate(r); }
   void OnStatus(const process_status_t& s);
   // Opens the CSV time series (header written); optional.
   bool OpenCsv(const std::string& path);
+  // Takes the samples still held (complete or not) and closes the figures.
   void Finish(double wall_time_s);
   const RunMetrics& metrics() const { return m_; }
+  const CollationCounts& collation() const { return collator_.counts(); }
   bool fell() const { return m_.fell; }
   std::string ToJson() const;
 
@@ -88,23 +96,19 @@ class MetricsAccumulator {
   ContactFiguresAccumulator& ContactsAt(int64_t utime) { return AfterFall(utime) ? after_fall_ : upright_; }
   double HeightAboveBoard(const ground_truth_t& t);
   void DetectFall(const ground_truth_t& t);
-  void Sample(const ground_truth_t& t);
-  void SampleEstimates(const ground_truth_t& t, double speed);
-  void WriteCsvRow(const ground_truth_t& t, double speed, double heading_d, double x_d);
+  void OnSample(const CollatedSample& s);
+  void Sample(const CollatedSample& s);
+  void SampleEstimates(const CollatedSample& s, double speed);
+  void WriteCsvRow(const CollatedSample& s, double speed, double heading_d, double x_d);
   void FinishSpeedWindow();
   void SamplePath(double time, double x, double y);
   static constexpr double kGoalRadius = 0.3;  // m: the goal is reached this close to the path's end
   std::string LatencyJson() const;
+  std::string CollationJson() const;
 
   ScenarioSpec spec_;
   RunMetrics m_;
   ContactFiguresAccumulator upright_, after_fall_;
-  controller_debug_t debug_{};
-  motor_command_t command_{};
-  board_state_t board_est_{};
-  bool have_est_ = false;
-  robot_state_t robot_est_{};
-  bool have_robot_est_ = false;
   double est_vel_sq_ = 0, est_tilt_sq_ = 0;
   int n_robot_est_ = 0;
   bool started_ = false;
@@ -122,6 +126,7 @@ class MetricsAccumulator {
   SpeedStepTracker speed_steps_{0.05};  // m/s band around each desired speed
   bool started_height_ = false;
   double height_above_board0_ = 0;
+  SampleCollator collator_{[this](const CollatedSample& s) { OnSample(s); }};  // last: it calls into the above
 };
 
 // Speed along the board's heading, forward positive (ground truth).

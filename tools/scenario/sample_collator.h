@@ -1,0 +1,95 @@
+// Collates what the stack said about one simulated sample: its ground truth, the robot and board estimates made
+// from it, and the motor command and controller debug that answer it, all of which carry the sample's seq
+// (ground_truth_t, robot_state_t, board_state_t, motor_command_t, controller_debug_t: sample_seq). The scenario
+// report judges a sample's estimate and command against that sample's truth, not against whatever has arrived by
+// then: in lockstep sim_bridge runs up to the torque delay ahead of its answers, and over one socket per channel
+// the channels arrive in an order of LCM's choosing, so "the latest estimate" is another sample in each run.
+//
+// Samples are released in seq order, each once all of it has come. One whose part never comes (a lost message, a
+// seq the runner never heard) is released when the stack has gone kHoldSamples past it, or at Flush: the missing
+// part is null and counted, never another sample's. A sample answered with damping has no debug to wait for (the
+// controller solves nothing then).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <csb/board_state_t.hpp>
+#include <csb/controller_debug_t.hpp>
+#include <csb/ground_truth_t.hpp>
+#include <csb/motor_command_t.hpp>
+#include <csb/robot_state_t.hpp>
+
+namespace csb::scenario {
+
+// One released sample. The pointers are valid only during the release callback.
+struct CollatedSample {
+  const ground_truth_t* truth = nullptr;           // never null
+  const robot_state_t* robot_estimate = nullptr;   // null: never came
+  const board_state_t* board_estimate = nullptr;   // null: never came
+  const motor_command_t* command = nullptr;        // null: never came
+  const controller_debug_t* debug = nullptr;       // null: never came, or the command was damping (no QP solved)
+};
+
+// What the collation could not pair, for metrics.json. Each is 0 in a lockstep run that lost nothing.
+struct CollationCounts {
+  int64_t samples = 0;  // released with their truth
+  int64_t without_robot_estimate = 0, without_board_estimate = 0, without_command = 0;
+  int64_t without_debug = 0;          // no debug although the command was a torque command (or never came)
+  int64_t damping_answers = 0;        // samples answered with damping: no debug expected
+  int64_t repeated_messages = 0;      // a second message of one kind for one sample (a resend): the first kept
+  int64_t late_messages = 0;          // came after their sample was released: dropped
+  int64_t without_truth = 0;          // samples some part came for, but never their truth: dropped
+  int64_t messages_without_sample = 0;  // sample_seq < 0 (e.g. the controller's stale-state damping)
+};
+
+class SampleCollator {
+ public:
+  static constexpr int kCapacity = 256;
+  // 100 ms of 2 kHz samples: far beyond lockstep's 6 samples ahead and the stack's latency, so that in a run that
+  // loses nothing every sample is released whole, whatever the load.
+  static constexpr int64_t kHoldSamples = 200;
+  using Release = std::function<void(const CollatedSample&)>;
+
+  explicit SampleCollator(Release release);
+  void OnTruth(const ground_truth_t& t);
+  void OnRobotEstimate(const robot_state_t& r);
+  void OnBoardEstimate(const board_state_t& b);
+  void OnCommand(const motor_command_t& c);
+  void OnDebug(const controller_debug_t& d);
+  // Releases every sample still held (the end of the run), complete or not.
+  void Flush();
+  const CollationCounts& counts() const { return counts_; }
+
+ private:
+  enum Part { kTruth, kRobot, kBoard, kCommand, kDebug, kNumParts };
+  struct Slot {
+    int64_t seq = -1;
+    bool have[kNumParts] = {};
+    ground_truth_t truth;
+    robot_state_t robot;
+    board_state_t board;
+    motor_command_t command;
+    controller_debug_t debug;
+  };
+
+  // The slot to store a part of sample seq in, after releasing what that sample makes due; null when the part is
+  // not stored (late, no sample, already there), each counted.
+  Slot* SlotFor(int64_t seq, Part part);
+  template <typename T>
+  void Store(int64_t seq, Part part, T Slot::*member, const T& message);
+  void Saw(int64_t seq);
+  void ReleaseDue(bool flush);
+  void ReleaseSlot(Slot& s);
+  static bool Complete(const Slot& s);
+  Slot& SlotOf(int64_t seq) { return slots_[static_cast<size_t>(seq % kCapacity)]; }
+
+  Release release_;
+  std::vector<Slot> slots_;
+  int64_t next_ = 0;     // the oldest sample not yet released
+  int64_t newest_ = -1;  // the newest seq any message carried
+  CollationCounts counts_;
+};
+
+}  // namespace csb::scenario
