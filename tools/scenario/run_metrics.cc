@@ -172,7 +172,40 @@ void MetricsAccumulator::SampleEstimates(const CollatedSample& s, double speed) 
   }
 }
 
-// Cells of a message that never came are left empty, never filled from another sample.
+// The cells of one sample's answer; a message that never came leaves its cells empty (the commas kept), never
+// filled from another sample.
+namespace {
+
+void WriteEstimateCells(FILE* csv, const board_state_t* b) {
+  if (b == nullptr) {
+    std::fputs(",,,,", csv);
+    return;
+  }
+  std::fprintf(csv, ",%.5f,%.5f,%.5f,%.5f", b->x, b->y, b->theta, b->speed);
+}
+
+void WriteDebugCells(FILE* csv, const controller_debug_t* d) {
+  if (d == nullptr) {
+    std::fputs(",,,,,,,,,,,,", csv);
+    return;
+  }
+  for (int i = 0; i < 4; ++i) std::fprintf(csv, ",%.4f", d->friction_ratio[i]);
+  for (int i = 0; i < 4; ++i) std::fprintf(csv, ",%.2f", d->normal_force[i]);
+  std::fprintf(csv, ",%.5f,%.5f,%.5f,%.5f", d->lean_angle, d->gait_amplitude, d->gait_offset, d->turn_curvature);
+}
+
+void WriteCommandCells(FILE* csv, const motor_command_t* c) {
+  for (int k = 0; k < kNumMotors; ++k) {
+    if (c == nullptr) {
+      std::fputc(',', csv);
+    } else {
+      std::fprintf(csv, ",%.3f", c->torque[k]);
+    }
+  }
+}
+
+}  // namespace
+
 void MetricsAccumulator::WriteCsvRow(const CollatedSample& s, double speed, double heading_d, double x_d) {
   if (!csv_) return;
   const ground_truth_t& t = *s.truth;
@@ -181,29 +214,13 @@ void MetricsAccumulator::WriteCsvRow(const CollatedSample& s, double speed, doub
                t.board_planar[1], t.board_planar[2], t.board_planar[3], t.board_planar[4], t.board_planar[5], speed,
                IsRiding(spec_) ? DesiredSpeed(spec_, time) : 0.0, heading_d, x_d, t.pelvis_position[2],
                Tilt(t.pelvis_orientation));
-  if (const board_state_t* b = s.board_estimate) {
-    std::fprintf(csv_, ",%.5f,%.5f,%.5f,%.5f", b->x, b->y, b->theta, b->speed);
-  } else {
-    std::fprintf(csv_, ",,,,");
-  }
+  WriteEstimateCells(csv_, s.board_estimate);
   const std::array<double, 4>& ratio = (m_.fell ? after_fall_ : upright_).last_true_ratio();
   for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", ratio[i]);
-  if (const controller_debug_t* d = s.debug) {
-    for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.4f", d->friction_ratio[i]);
-    for (int i = 0; i < 4; ++i) std::fprintf(csv_, ",%.2f", d->normal_force[i]);
-    std::fprintf(csv_, ",%.5f,%.5f,%.5f,%.5f", d->lean_angle, d->gait_amplitude, d->gait_offset, d->turn_curvature);
-  } else {
-    std::fprintf(csv_, ",,,,,,,,,,,,");
-  }
+  WriteDebugCells(csv_, s.debug);
   std::fprintf(csv_, ",%d", m_.fell ? 1 : 0);
-  for (int k = 0; k < kNumMotors; ++k) {
-    if (s.command) {
-      std::fprintf(csv_, ",%.3f", s.command->torque[k]);
-    } else {
-      std::fprintf(csv_, ",");
-    }
-  }
-  std::fprintf(csv_, "\n");
+  WriteCommandCells(csv_, s.command);
+  std::fputc('\n', csv_);
 }
 
 void MetricsAccumulator::OnStatus(const process_status_t& s) {
