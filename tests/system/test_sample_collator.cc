@@ -98,7 +98,7 @@ TEST_F(Collation, PartsBeforeTheirTruthWaitForIt) {
   EXPECT_EQ(released_[1].command, 1);
 }
 
-TEST_F(Collation, ALostCommandLeavesItsSampleWithoutOneAfterTheHoldAndTheNextWithItsOwn) {
+TEST_F(Collation, ALostCommandIsGivenUpOnceTheCommandsHaveGonePastItByTheHold) {
   Truth(0);
   Estimates(0);
   Debug(0);  // the command of sample 0 is lost
@@ -106,18 +106,36 @@ TEST_F(Collation, ALostCommandLeavesItsSampleWithoutOneAfterTheHoldAndTheNextWit
     Truth(k);
     Answers(k);
   }
-  EXPECT_TRUE(released_.empty()) << "released before the hold bound";
+  EXPECT_TRUE(released_.empty()) << "released before the commands went the hold past it";
   Truth(SampleCollator::kHoldSamples);
-  ASSERT_GE(released_.size(), 2u);
+  Answers(SampleCollator::kHoldSamples);
+  ASSERT_EQ(released_.size(), static_cast<size_t>(SampleCollator::kHoldSamples + 1));  // 0 .. kHold, in order
   EXPECT_EQ(released_[0].truth, 0);
   EXPECT_EQ(released_[0].command, -1);
   EXPECT_EQ(released_[0].debug, 0);
   EXPECT_EQ(released_[1].command, 1);
-  EXPECT_EQ(released_.size(), static_cast<size_t>(SampleCollator::kHoldSamples));  // 0 .. kHold-1, in order
   EXPECT_EQ(collator_.counts().without_command, 1);
   // The command coming after all is too late: dropped, counted.
   Command(0);
   EXPECT_EQ(collator_.counts().late_messages, 1);
+}
+
+TEST_F(Collation, TruthFarAheadOfItsAnswersWaitsForThem) {
+  // A starved reader over one socket per channel: a second of truth read before any answer.
+  for (int64_t k = 0; k < 2000; ++k) Truth(k);
+  EXPECT_TRUE(released_.empty());
+  for (int64_t k = 0; k < 2000; ++k) Answers(k);
+  ASSERT_EQ(released_.size(), 2000u);
+  EXPECT_EQ(released_[1999].command, 1999);
+  EXPECT_EQ(collator_.counts().without_command + collator_.counts().late_messages, 0);
+}
+
+TEST_F(Collation, AStackThatNeverAnswersIsReleasedWhenTheRingIsFull) {
+  for (int64_t k = 0; k < SampleCollator::kCapacity + 10; ++k) Truth(k);
+  ASSERT_EQ(released_.size(), 10u);
+  EXPECT_EQ(released_[9].truth, 9);
+  EXPECT_EQ(released_[9].command, -1);
+  EXPECT_EQ(collator_.counts().without_command, 10);
 }
 
 TEST_F(Collation, ADampingAnswerNeedsNoDebug) {

@@ -32,7 +32,7 @@ SampleCollator::Slot* SampleCollator::SlotFor(int64_t seq, Part part) {
     ++counts_.late_messages;
     return nullptr;
   }
-  Saw(seq);
+  Saw(seq, part);
   Slot& slot = SlotOf(seq);
   if (slot.seq != seq) {  // a sample released long ago: its buffers are reused (no allocation once warm)
     slot.seq = seq;
@@ -45,34 +45,50 @@ SampleCollator::Slot* SampleCollator::SlotFor(int64_t seq, Part part) {
   return &slot;
 }
 
-// The stack has reached sample seq: every sample kHoldSamples behind it is due. A seq far beyond the ring (the
-// count restarted, or the first message of a stream that did not start at 0) releases everything held first and
-// starts there, instead of stepping through the gap.
-void SampleCollator::Saw(int64_t seq) {
-  if (seq > newest_ + kCapacity - kHoldSamples) {
-    Flush();
-    next_ = seq;
+// Sample seq has come on this part's channel. Beyond the ring, the oldest samples are released to make room; a seq
+// far beyond everything held (the count restarted, or a stream that did not start at 0) releases everything held
+// first and starts there, instead of stepping through the gap.
+void SampleCollator::Saw(int64_t seq, Part part) {
+  if (seq >= next_ + kCapacity) {
+    if (seq > newest_any_ + kCapacity) {
+      Flush();
+      next_ = seq;
+    } else {
+      ReleaseThrough(seq - kCapacity);
+    }
   }
-  newest_ = std::max(newest_, seq);
+  newest_any_ = std::max(newest_any_, seq);
+  newest_[part] = std::max(newest_[part], seq);
   ReleaseDue(false);
 }
 
 void SampleCollator::Flush() { ReleaseDue(true); }
 
-void SampleCollator::ReleaseDue(bool flush) {
-  while (next_ <= newest_) {
+void SampleCollator::ReleaseThrough(int64_t last) {
+  for (; next_ <= last; ++next_) {
     Slot& s = SlotOf(next_);
-    const bool held = s.seq == next_;
-    const bool overdue = flush || newest_ - next_ >= kHoldSamples;
-    if (!overdue && !(held && Complete(s))) return;
-    if (held) ReleaseSlot(s);
-    ++next_;
+    if (s.seq == next_) ReleaseSlot(s);
   }
 }
 
-bool SampleCollator::Complete(const Slot& s) {
-  if (!(s.have[kTruth] && s.have[kRobot] && s.have[kBoard] && s.have[kCommand])) return false;
-  return s.have[kDebug] || s.command.mode != motor_command_t::MODE_TORQUE;
+void SampleCollator::ReleaseDue(bool flush) {
+  for (; next_ <= newest_any_; ++next_) {
+    Slot& s = SlotOf(next_);
+    const bool held = s.seq == next_;
+    if (!flush && !Due(next_, held ? &s : nullptr)) return;
+    if (held) ReleaseSlot(s);
+  }
+}
+
+bool SampleCollator::Due(int64_t seq, const Slot* s) const {
+  const bool has_command = s && s->have[kCommand];
+  const bool debug_expected = !has_command || s->command.mode == motor_command_t::MODE_TORQUE;
+  for (int p = 0; p < kNumParts; ++p) {
+    const Part part = static_cast<Part>(p);
+    const bool lacking = !(s && s->have[part]) && (part != kDebug || debug_expected);
+    if (lacking && !Passed(part, seq)) return false;
+  }
+  return true;
 }
 
 void SampleCollator::ReleaseSlot(Slot& s) {

@@ -5,10 +5,12 @@
 // then: in lockstep sim_bridge runs up to the torque delay ahead of its answers, and over one socket per channel
 // the channels arrive in an order of LCM's choosing, so "the latest estimate" is another sample in each run.
 //
-// Samples are released in seq order, each once all of it has come. One whose part never comes (a lost message, a
-// seq the runner never heard) is released when the stack has gone kHoldSamples past it, or at Flush: the missing
-// part is null and counted, never another sample's. A sample answered with damping has no debug to wait for (the
-// controller solves nothing then).
+// Samples are released in seq order, each once all of it has come. A part that never comes (a lost message) is
+// given up once its own channel has gone kHoldSamples past it (each channel keeps its order, also over one socket
+// per channel, where the channels are read in an order of LCM's choosing and a starved reader's truth may run
+// seconds ahead of its answers); a sample whose parts keep not coming is released when the ring is full
+// (kCapacity samples behind the newest), or at Flush. Its missing part is null and counted, never another
+// sample's. A sample answered with damping has no debug to wait for (the controller solves nothing then).
 #pragma once
 
 #include <cstdint>
@@ -46,9 +48,11 @@ struct CollationCounts {
 
 class SampleCollator {
  public:
-  static constexpr int kCapacity = 256;
-  // 100 ms of 2 kHz samples: far beyond lockstep's 6 samples ahead and the stack's latency, so that in a run that
-  // loses nothing every sample is released whole, whatever the load.
+  // 2 s of 2 kHz samples (about 10 MB): how far the truth may run ahead of a sample's answers in the runner's
+  // delivery before that sample is released without them.
+  static constexpr int kCapacity = 4096;
+  // 100 ms of samples: how far a channel may go past a sample's message before that message counts as lost. Far
+  // beyond lockstep's 6 samples ahead, so a resent answer (which comes after the later samples' answers) is taken.
   static constexpr int64_t kHoldSamples = 200;
   using Release = std::function<void(const CollatedSample&)>;
 
@@ -79,16 +83,20 @@ class SampleCollator {
   Slot* SlotFor(int64_t seq, Part part);
   template <typename T>
   void Store(int64_t seq, Part part, T Slot::*member, const T& message);
-  void Saw(int64_t seq);
+  void Saw(int64_t seq, Part part);
+  void ReleaseThrough(int64_t last);
   void ReleaseDue(bool flush);
   void ReleaseSlot(Slot& s);
-  static bool Complete(const Slot& s);
+  // Whether sample seq (its slot s, when held) is whole or every part it still lacks has been passed by its channel.
+  bool Due(int64_t seq, const Slot* s) const;
+  bool Passed(Part part, int64_t seq) const { return newest_[part] - seq >= kHoldSamples; }
   Slot& SlotOf(int64_t seq) { return slots_[static_cast<size_t>(seq % kCapacity)]; }
 
   Release release_;
   std::vector<Slot> slots_;
-  int64_t next_ = 0;     // the oldest sample not yet released
-  int64_t newest_ = -1;  // the newest seq any message carried
+  int64_t next_ = 0;                  // the oldest sample not yet released
+  int64_t newest_any_ = -1;           // the newest seq any message carried
+  int64_t newest_[kNumParts] = {-1, -1, -1, -1, -1};  // the newest seq of each part's channel
   CollationCounts counts_;
 };
 
