@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -25,6 +26,7 @@
 #include <csb/yaml_file.h>
 #include <csb/lcm_util/checked_subscription.h>
 #include <csb/lcm_util/lcm_handle.h>
+#include <csb/lcm_util/log_recorder.h>
 #include <csb/lcm_util/status_publisher.h>
 #include <csb/process/child_process.h>
 
@@ -111,6 +113,17 @@ std::string WriteControllerConfig(const RunnerOptions& o, const ScenarioSpec& sp
 // Real-time runs: the runner and every process it starts (they inherit it) under SCHED_FIFO, as on the robot's
 // computer. Without it, five processes on two cores miss about half of the 2 kHz deadlines to the time-sharing
 // scheduler; with it, under 1 %. Without the privilege the run goes on time-shared, and says so.
+// The priorities of a real-time run, as on the robot: the robot (sim_bridge) above the estimator and the
+// controller, which answer it, and the runner (the operator, the report and the log) below them, so that neither
+// its logging nor its report delays a sample or its answer. `base` is the estimator's and the controller's.
+struct RealtimePriorities {
+  int robot, loop, runner;
+};
+RealtimePriorities PrioritiesAround(int base) {
+  if (base <= 0) return {0, 0, 0};
+  return {std::min(base + 5, 99), base, std::max(base - 10, 1)};
+}
+
 void EnterRealtimeScheduling(int priority) {
   if (priority <= 0) return;
   sched_param param{};
@@ -213,10 +226,6 @@ std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOpt
 std::vector<RunProcess> StartHelpers(const ScenarioSpec& spec, const RunnerOptions& o,
                                      const std::string& controller_config) {
   std::vector<RunProcess> helpers;
-  if (o.record_log)
-    helpers.push_back(Start("lcm-logger",
-                            {"/usr/bin/lcm-logger", "--lcm-url=" + o.lcm_url, "-q", "-f", o.out_dir + "/run.lcmlog"},
-                            o.out_dir));
   const bool faults = !o.fault_proxy_args.empty();
   if (faults) {
     std::vector<std::string> proxy = {o.build_dir + "/tools/fault_proxy/fault_proxy", "--lcm-url", o.lcm_url,
@@ -284,7 +293,8 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, R
     std::fprintf(stderr, "scenario: no scene file '%s'\n", scene.c_str());
     return kBadConfiguration;
   }
-  if (o.realtime) EnterRealtimeScheduling(o.realtime_priority);
+  const RealtimePriorities priorities = PrioritiesAround(o.realtime ? o.realtime_priority : 0);
+  EnterRealtimeScheduling(priorities.loop);  // inherited by the estimator, the controller and the proxy
   MetricsAccumulator metrics(spec);
   // With obstacles sim_bridge writes the scene it simulates into the report: that is the scene of the run.
   metrics.SetSceneFile(spec.obstacles.empty() ? scene : o.out_dir + "/scene.xml");
@@ -310,6 +320,13 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, R
     return kProcessFailed;
   }
   Operator op(&lcm, spec, &metrics);
+  // The runner records run.lcmlog itself: a separate lcm-logger was a process of three threads woken by every
+  // message of every channel, on two cores more CPU than the controller or the estimator (docs/realtime.md).
+  std::unique_ptr<LogRecorder> log;
+  if (o.record_log && !(log = LogRecorder::Open(&lcm, o.out_dir + "/run.lcmlog", StackChannels(), ".*", &error))) {
+    std::fprintf(stderr, "scenario: %s\n", error.c_str());
+    return kBadConfiguration;
+  }
 
   std::vector<RunProcess> helpers = StartHelpers(spec, o, controller_config);
   usleep(300000);  // let the subscribers join the group before the first sample
@@ -334,13 +351,16 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, R
   op.PublishFor(0.0);
 
   const int64_t start_us = MonotonicMicros();
+  EnterRealtimeScheduling(priorities.robot);
   RunProcess sim = Start("sim_bridge", SimBridgeArgs(spec, o, scene), o.out_dir);
+  EnterRealtimeScheduling(priorities.runner);
   int64_t last_progress = start_us;
   bool stopped_after_fall = false;
   const RunProcess* failed = nullptr;
   while (sim.child->Running()) {
     HandleAvailable(&lcm, 5);
     const int64_t now = MonotonicMicros();
+    if (log) log->FlushIfDue(now);
     if (!o.quiet && now - last_progress > 2000000) {
       last_progress = now;
       PrintProgress(spec, op);
