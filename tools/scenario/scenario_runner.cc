@@ -110,9 +110,6 @@ std::string WriteControllerConfig(const RunnerOptions& o, const ScenarioSpec& sp
   return path;
 }
 
-// Real-time runs: the runner and every process it starts (they inherit it) under SCHED_FIFO, as on the robot's
-// computer. Without it, five processes on two cores miss about half of the 2 kHz deadlines to the time-sharing
-// scheduler; with it, under 1 %. Without the privilege the run goes on time-shared, and says so.
 // The priorities of a real-time run, as on the robot: the robot (sim_bridge) above the estimator and the
 // controller, which answer it, and the runner (the operator, the report and the log) below them, so that neither
 // its logging nor its report delays a sample or its answer. `base` is the estimator's and the controller's.
@@ -124,13 +121,19 @@ RealtimePriorities PrioritiesAround(int base) {
   return {std::min(base + 5, 99), base, std::max(base - 10, 1)};
 }
 
+// Real-time runs: the runner and every process it starts (they inherit its policy) under SCHED_FIFO, as on the
+// robot's computer. Without it, five processes on two cores miss about half of the 2 kHz deadlines to the
+// time-sharing scheduler. Without the privilege the run goes on time-shared, and says so once.
 void EnterRealtimeScheduling(int priority) {
-  if (priority <= 0) return;
+  static bool refused = false;
+  if (priority <= 0 || refused) return;
   sched_param param{};
   param.sched_priority = priority;
-  if (sched_setscheduler(0, SCHED_FIFO, &param) != 0)
+  if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
+    refused = true;
     std::fprintf(stderr, "scenario: SCHED_FIFO %d refused (%s): running time-shared, expect missed deadlines\n",
                  priority, std::strerror(errno));
+  }
 }
 
 // A process of the run, with the name the report gives it and its log.
