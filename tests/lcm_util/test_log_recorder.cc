@@ -39,13 +39,19 @@ TEST(LogRecorder, RecordsEveryMessageOfTheStackFromTheFirstOnAndOtherChannelsOnc
   std::unique_ptr<LogRecorder> recorder = LogRecorder::Open(&recorder_lcm, path, StackChannels(), ".*", &error);
   ASSERT_TRUE(recorder) << error;
 
-  // A stack channel published for the first time right away, a channel nobody names (announced a moment before
-  // it is used, as a regex subscriber needs), and a message large enough to be fragmented.
+  // A stack channel published for the first time right away, with a message large enough to be fragmented.
   const std::vector<std::string> first = {"a", "bb", std::string(70000, 'x')};
   for (const std::string& m : first) publisher.publish(channel::kBoardSensors, m.data(), m.size());
-  publisher.publish("OTHER_CHANNEL", "0", 1);
   for (int i = 0; i < 20; ++i) HandleAvailable(&recorder_lcm, 10);
-  publisher.publish("OTHER_CHANNEL", "1", 1);
+  const int64_t named_events = recorder->events();
+  // The other channel: published until the regex subscription has learnt its port and recorded one (a slow
+  // machine may take longer than the first few), each message a number of its own.
+  int published = 0;
+  for (; published < 300 && recorder->events() == named_events; ++published) {
+    const std::string n = std::to_string(published);
+    publisher.publish("OTHER_CHANNEL", n.data(), n.size());
+    HandleAvailable(&recorder_lcm, 10);
+  }
   for (int i = 0; i < 20; ++i) HandleAvailable(&recorder_lcm, 10);
   recorder->FlushIfDue(1'000'000'000);
   const int64_t events = recorder->events();
@@ -54,9 +60,11 @@ TEST(LogRecorder, RecordsEveryMessageOfTheStackFromTheFirstOnAndOtherChannelsOnc
   const auto log = ReadLog(path);
   ASSERT_EQ(log.count(channel::kBoardSensors), 1u);
   EXPECT_EQ(log.at(channel::kBoardSensors), first);
-  ASSERT_EQ(log.count("OTHER_CHANNEL"), 1u);
-  EXPECT_EQ(log.at("OTHER_CHANNEL").back(), "1");
-  EXPECT_LE(log.at("OTHER_CHANNEL").size(), 2u) << "an other channel recorded twice";
+  ASSERT_EQ(log.count("OTHER_CHANNEL"), 1u) << "the regex subscription never recorded the other channel";
+  const std::vector<std::string>& other = log.at("OTHER_CHANNEL");
+  EXPECT_EQ(other.back(), std::to_string(published - 1)) << "the last one published is recorded";
+  for (size_t i = 1; i < other.size(); ++i)
+    EXPECT_EQ(std::stoi(other[i]), std::stoi(other[i - 1]) + 1) << "recorded twice or out of order";
   int64_t in_file = 0;
   for (const auto& [ch, messages] : log) in_file += static_cast<int64_t>(messages.size());
   EXPECT_EQ(in_file, events);
