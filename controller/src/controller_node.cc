@@ -55,7 +55,6 @@ ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, in
   c_operator_dropped_ = status_.AddCounter("operator_commands_dropped_unheld");
   c_horizon_us_ = status_.AddCounter("prediction_horizon_us");
   c_configured_delay_ticks_ = status_.AddCounter("ticks_on_configured_transport_delay");
-  status_.Set(c_horizon_us_, std::llround(1e6 * predictor_.horizon_s()));
   FollowHorizonWithRateGain();  // the gains the configured delay asks for, until a state says otherwise
   lcm_->subscribe(state_channel_prefix + channel::kRobotState, &ControllerNode::OnRobotState, this);
   lcm_->subscribe(state_channel_prefix + channel::kBoardState, &ControllerNode::OnBoardState, this);
