@@ -14,12 +14,14 @@ void SampleCollator::OnBoardEstimate(const board_state_t& b) { Store(b.sample_se
 void SampleCollator::OnCommand(const motor_command_t& c) { Store(c.sample_seq, kCommand, &Slot::command, c); }
 void SampleCollator::OnDebug(const controller_debug_t& d) { Store(d.sample_seq, kDebug, &Slot::debug, d); }
 
+// Whatever the message made due is released once it is stored: its own sample, or earlier ones whose missing
+// part its channel has now passed (also when the message itself is not stored).
 template <typename T>
 void SampleCollator::Store(int64_t seq, Part part, T Slot::*member, const T& message) {
-  Slot* slot = SlotFor(seq, part);
-  if (slot == nullptr) return;
-  slot->*member = message;
-  slot->have[part] = true;
+  if (Slot* slot = SlotFor(seq, part)) {
+    slot->*member = message;
+    slot->have[part] = true;
+  }
   ReleaseDue(false);
 }
 
@@ -59,7 +61,6 @@ void SampleCollator::Saw(int64_t seq, Part part) {
   }
   newest_any_ = std::max(newest_any_, seq);
   newest_[part] = std::max(newest_[part], seq);
-  ReleaseDue(false);
 }
 
 void SampleCollator::Flush() { ReleaseDue(true); }

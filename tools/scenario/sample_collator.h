@@ -78,8 +78,8 @@ class SampleCollator {
     controller_debug_t debug;
   };
 
-  // The slot to store a part of sample seq in, after releasing what that sample makes due; null when the part is
-  // not stored (late, no sample, already there), each counted.
+  // The slot to store a part of sample seq in, after making room for it in the ring; null when the part is not
+  // stored (late, no sample, already there), each counted.
   Slot* SlotFor(int64_t seq, Part part);
   template <typename T>
   void Store(int64_t seq, Part part, T Slot::*member, const T& message);
