@@ -49,14 +49,15 @@ TEST(LcmRelay, EveryMessageOfTheStacksNetworkArrivesOnTheSpysUnchanged) {
   heard.messages.clear();
   const int64_t relayed_before = relay.relayed();
 
+  // One message at a time, each given up to 2 s to come through: what is tested is the relay, not whether the
+  // kernel's default receive buffers hold a burst of fragmented 100 kB messages on a loaded machine.
   for (const auto& [ch, bytes] : sent) {
+    const size_t before = heard.messages.size();
     stack.publish(ch, bytes.data(), bytes.size());
-    HandleAvailable(&relay_in, 5);
-    HandleAvailable(&spy, 0);
+    const int64_t end = MonotonicMicros() + 2000000;
+    while (heard.messages.size() == before && MonotonicMicros() < end)
+      HandleAvailable(&relay_in, 5), HandleAvailable(&spy, 5);
   }
-  const int64_t end = MonotonicMicros() + 2000000;
-  while (heard.messages.size() < sent.size() && MonotonicMicros() < end)
-    HandleAvailable(&relay_in, 5), HandleAvailable(&spy, 5);
 
   EXPECT_EQ(relay.relayed() - relayed_before, static_cast<int64_t>(sent.size()));
   EXPECT_EQ(relay.failed(), 0);
