@@ -16,7 +16,9 @@
   | pad top height above ground     | 0.09 m (board origin 0.06 m above ground) |                            |
   | pad surface friction            | 1.0 (foot-pad contact uses max(1.0, foot 0.8) = 1.0) | pad_*_top     |
   | wheel-ground friction           | 1.0 sliding, condim 3      | wheel_*                                   |
+  | rolling resistance Crr          | 0.005 of each wheel's load (urethane wheels on a smooth floor) | custom numeric rolling_resistance |
   | pad pivot damping, armature     | 1 N m s/rad  , 0.001 kg m^2, range +-60 deg | joints pad_back, pad_front |
+  | pad pivot friction              | 0.05 N m (a loaded pivot bearing)  | joints pad_back, pad_front        |
   | wheel bearing damping           | 2e-5 N m s/rad             | joints wheel_*                            |
   ============================================================================================
 
@@ -24,11 +26,17 @@
   z up; pad angles are positive counter-clockwise seen from above, zero with the axles across the board.
   "left" wheels are on the board's +y side. Wheels roll about the axle (pad y axis); the friction of the sphere-ground
   contact, which cannot roll along the axle, gives rolling without side slip.
-  Rider stance (scenes): Cassie stands sideways with its +y (left) along the board's +x, so the LEFT foot is on the
-  FRONT pad (+l) and the RIGHT foot on the BACK pad (-l); Cassie's feet are 0.27 m apart (l = 0.135 m).
-  Collision bits: board geoms contype 4, conaffinity 3 (environment and Cassie's foot points; never each other).
+  Losses: rolling resistance, a fraction Crr of each wheel's load, is the custom numeric `rolling_resistance`
+  (0.005, the middle of urethane wheels' 0.003-0.01 on smooth floors): the simulation turns it into a dry friction
+  on each wheel's axle of Crr times the wheel's last normal force times its radius
+  (sim_bridge/cassie_board_sim/wheel_rolling_resistance.h says why not MuJoCo's condim-6 rolling friction);
+  `--rolling-resistance` overrides it. The pad pivots have a dry friction of their own (frictionloss), the wheel
+  bearings a small viscous one (damping).
 -->
 <mujoco model="snakeboard">
+  <custom>
+    <numeric name="rolling_resistance" data="0.005"/>
+  </custom>
   <worldbody>
     <!-- Default pose: heading along world +y (theta_s = pi/2), the paper's start; wheels on a ground at z = 0. -->
     <body name="board" pos="0 0 0.06" quat="0.70710678 0 0 0.70710678">
@@ -37,7 +45,8 @@
             rgba="0.2 0.2 0.25 1"/>
       <site name="board_imu" pos="0 0 0.01" size="0.01"/>
       <body name="pad_back" pos="-0.135 0 0.02">
-        <joint name="pad_back" type="hinge" axis="0 0 1" range="-60 60" damping="1" armature="0.001"/>
+        <joint name="pad_back" type="hinge" axis="0 0 1" range="-60 60" damping="1" armature="0.001"
+               frictionloss="0.05"/>
         <geom name="pad_back_top" type="box" size="0.06 0.11 0.01" mass="0.5" contype="4" conaffinity="3"
               condim="3" friction="1.0 0.005 0.0001" rgba="0.15 0.45 0.8 1"/>
         <geom name="pad_back_axle" type="capsule" fromto="0 -0.08 -0.045 0 0.08 -0.045" size="0.008" mass="0.1"
@@ -55,7 +64,8 @@
         </body>
       </body>
       <body name="pad_front" pos="0.135 0 0.02">
-        <joint name="pad_front" type="hinge" axis="0 0 1" range="-60 60" damping="1" armature="0.001"/>
+        <joint name="pad_front" type="hinge" axis="0 0 1" range="-60 60" damping="1" armature="0.001"
+               frictionloss="0.05"/>
         <geom name="pad_front_top" type="box" size="0.06 0.11 0.01" mass="0.5" contype="4" conaffinity="3"
               condim="3" friction="1.0 0.005 0.0001" rgba="0.8 0.3 0.15 1"/>
         <geom name="pad_front_axle" type="capsule" fromto="0 -0.08 -0.045 0 0.08 -0.045" size="0.008" mass="0.1"

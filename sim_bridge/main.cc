@@ -86,6 +86,9 @@ int main(int argc, char** argv) {
                  "write the sample-to-command latency histogram here (CSV) at the end");
   app.add_option("--board-mass", variation.board_mass, "mass of the board with pads and wheels, kg (scene: 3.3)")
       ->check(FiniteIn(0.1, 50.0));
+  app.add_option("--rolling-resistance", variation.rolling_resistance,
+                 "rolling resistance Crr of the wheels, a fraction of each wheel's load (scene: 0.005; 0: lossless)")
+      ->check(FiniteIn(0.0, 0.1));
   app.add_option("--slope", variation.slope, "ground slope about world x, rad; positive: uphill along the board's "
                  "initial heading (+y)")
       ->check(FiniteIn(-0.2, 0.2));

@@ -60,6 +60,10 @@ int main(int argc, char** argv) {
   app.add_option("--summary", summary_path, "write the run's JSON summary here at exit");
   app.add_option("--trace", trace_path, "write a per-cycle CSV trace here at exit");
   app.add_option("--trace-max-s", trace_max_s, "seconds of trace kept in memory")->check(CLI::PositiveNumber);
+  csb::ModelVariation variation;
+  app.add_option("--rolling-resistance", variation.rolling_resistance,
+                 "rolling resistance Crr of the wheels, a fraction of each wheel's load (scene: 0.005; 0: lossless)")
+      ->check(CLI::Range(0.0, 0.1));
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
 
   try {
@@ -78,7 +82,7 @@ int main(int argc, char** argv) {
 
   std::string error;
   auto sim = csb::CassieBoardSim::Load(scene, &error);
-  if (!sim || !sim->ResetToStandingPose(&error)) return Fail(error);
+  if (!sim || !sim->ApplyVariation(variation, &error) || !sim->ResetToStandingPose(&error)) return Fail(error);
   csb::hw_bridge::UdpTransport transport;
   if (!transport.Open(udp, &error)) return Fail(error);
   std::optional<BoardFrameSink> board;

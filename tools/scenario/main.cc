@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
   app.add_option("--mu", mu, "friction coefficient of the feet on the pads")->check(CLI::Range(0.05, 2.0));
   double board_mass = -1;
   app.add_option("--board-mass", board_mass, "simulated board mass, kg (scene: 3.3)")->check(CLI::Range(0.1, 50.0));
+  double rolling_resistance = -1;
+  app.add_option("--rolling-resistance", rolling_resistance, "rolling resistance Crr of the simulated wheels, a "
+                 "fraction of each wheel's load (default 0.005; 0: lossless)")
+      ->check(CLI::Range(0.0, 0.1));
   app.add_flag("--no-lean", no_lean, "do not lean into turns");
   app.add_flag("--no-noise", no_noise, "exact sensors");
   app.add_option("--seed", seed, "sensor noise seed");
@@ -109,6 +113,7 @@ int main(int argc, char** argv) {
   }
   if (mu > 0) spec.friction_coefficient = mu;
   if (board_mass > 0) spec.board_mass = board_mass;
+  if (rolling_resistance >= 0) spec.rolling_resistance = rolling_resistance;
   if (no_lean) spec.lean = false;
   if (app.count("--seed")) spec.seed = seed;
   o.noise = !no_noise && spec.noise;

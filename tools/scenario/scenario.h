@@ -38,6 +38,9 @@ struct ScenarioSpec {
   // from it. The scene's own is (0, 0), heading pi/2 (+y).
   double initial_x = 0.0, initial_y = 0.0, initial_heading = 1.5707963267948966;
   double board_mass = -1;       // kg, the simulated board; <= 0: as in the scene (3.3 kg)
+  // Rolling resistance Crr of the simulated wheels, a fraction of each wheel's load; always passed to sim_bridge.
+  // Default: the scenes' own (models/snakeboard.xml), urethane wheels on a smooth floor.
+  double rolling_resistance = 0.005;
   double turn_start_s = 15.0;   // circle: straight run before the turn
   double turn_rate = 0.2;       // circle: theta_d = turn_rate (t - turn_start) + pi/2
   double sine_amplitude = 0.8;  // sinusoid: theta_d = A sin(w t) + pi/2

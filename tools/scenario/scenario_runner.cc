@@ -209,6 +209,7 @@ std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOpt
   // The feet meet the pads with the scenario's friction in the simulation too, not only in the controller.
   sim.insert(sim.end(), {"--pad-friction", Fmt(spec.friction_coefficient)});
   if (spec.board_mass > 0) sim.insert(sim.end(), {"--board-mass", Fmt(spec.board_mass)});
+  sim.insert(sim.end(), {"--rolling-resistance", Fmt(spec.rolling_resistance)});
   if (spec.slope != 0.0) sim.insert(sim.end(), {"--slope", Fmt(spec.slope)});
   if (spec.initial_speed != 0.0) sim.insert(sim.end(), {"--initial-speed", Fmt(spec.initial_speed)});
   if (HasStartPose(spec)) sim.insert(sim.end(), {"--initial-pose", StartPose(spec)});

@@ -210,7 +210,7 @@ ScenarioSpec FromNode(const YAML::Node& root, const std::string& source) {
   const Reader r(source);
   if (!root.IsDefined() || root.IsNull()) r.Fail(root, "(file)", "empty: a spec is a mapping of keys to values");
   r.OnlyKeys(root, "", {"base", "name", "duration", "scene", "slope", "initial", "speed", "drive", "ride", "heading",
-                        "path", "path_closed", "goal", "obstacles", "lean", "mu", "board_mass", "pushes", "seed",
+                        "path", "path_closed", "goal", "obstacles", "lean", "mu", "board_mass", "rolling_resistance", "pushes", "seed",
                         "noise"});
   ScenarioSpec s;
   if (root["base"]) {
@@ -242,6 +242,8 @@ ScenarioSpec FromNode(const YAML::Node& root, const std::string& source) {
   if (root["lean"]) s.lean = r.Bool(root["lean"], "lean");
   if (root["mu"]) s.friction_coefficient = r.Number(root["mu"], "mu", 0.05, 2.0);
   if (root["board_mass"]) s.board_mass = r.Number(root["board_mass"], "board_mass", 0.1, 50.0);
+  if (root["rolling_resistance"])
+    s.rolling_resistance = r.Number(root["rolling_resistance"], "rolling_resistance", 0.0, 0.1);
   if (root["pushes"]) ReadPushes(r, root["pushes"], &s);
   if (root["seed"]) {
     const double seed = r.Number(root["seed"], "seed", 0, 4294967295.0);

@@ -108,11 +108,18 @@ std::unique_ptr<CassieBoardSim> CassieBoardSim::Load(const std::string& scene_pa
     *error = "scene '" + scene_path + "': " + *error;
     return nullptr;
   }
-  return std::unique_ptr<CassieBoardSim>(new CassieBoardSim(std::move(mj.model), std::move(mj.data), index));
+  WheelRollingResistance rolling;
+  if (!rolling.Bind(mj.model.get(), error)) {
+    *error = "scene '" + scene_path + "': " + *error;
+    return nullptr;
+  }
+  return std::unique_ptr<CassieBoardSim>(
+      new CassieBoardSim(std::move(mj.model), std::move(mj.data), index, rolling));
 }
 
-CassieBoardSim::CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex& index)
-    : model_(std::move(model)), data_(std::move(data)), index_(index) {
+CassieBoardSim::CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex& index,
+                               const WheelRollingResistance& rolling)
+    : model_(std::move(model)), data_(std::move(data)), index_(index), rolling_(rolling) {
   mj_forward(model_.get(), data_.get());
 }
 
@@ -128,7 +135,9 @@ bool CassieBoardSim::ResetToStandingPose(std::string* error) {
   mju_zero(data_->qvel, model_->nv);
   PlaceStanceAtStartPose();
   TiltStanceOntoSlope();
-  mj_forward(model_.get(), data_.get());  // stands for mj_step1 of the first step
+  mj_forward(model_.get(), data_.get());
+  rolling_.Update(model_.get(), data_.get());  // the wheels' friction from the standing loads
+  mj_forward(model_.get(), data_.get());       // stands for mj_step1 of the first step
   CaptureFootForces();
   step_count_ = 0;
   psi_offset_ = WrapAngle(PelvisYaw() - BoardYaw());
@@ -226,6 +235,8 @@ void CassieBoardSim::SetPelvisForce(double fx, double fy, double fz) {
 void CassieBoardSim::Step() {
   mj_step2(model_.get(), data_.get());
   CaptureFootForces();
+  // The wheels' dry friction for the next solve, from the loads of this one (mj_step1 builds the constraints).
+  rolling_.Update(model_.get(), data_.get());
   mj_step1(model_.get(), data_.get());
   ++step_count_;
 }

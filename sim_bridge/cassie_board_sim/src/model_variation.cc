@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "csb/cassie_board_sim/wheel_rolling_resistance.h"
+
 namespace csb {
 namespace {
 
@@ -86,6 +88,13 @@ bool ApplyModelVariation(const ModelVariation& v, mjModel* m, mjData* d, std::st
       return false;
     }
     if (!ScaleBoardMass(v.board_mass, m, d, error)) return false;
+  }
+  if (!std::isnan(v.rolling_resistance)) {
+    if (!std::isfinite(v.rolling_resistance) || v.rolling_resistance < 0 || v.rolling_resistance > 0.1) {
+      *error = "rolling resistance must be in [0, 0.1]";
+      return false;
+    }
+    if (!SetSceneRollingResistance(v.rolling_resistance, m, error)) return false;
   }
   if (!std::isnan(v.slope)) {
     if (!std::isfinite(v.slope) || std::fabs(v.slope) > 0.2) {

@@ -20,25 +20,27 @@ RUN_PORTS = 16  # ports of each run's mpudpm network, in blocks after the stack'
 # different run, and are reported apart: how many fell, and when); lists count by their largest item.
 SUMMARY_METRICS = ["speed_rms_error_last_10s", "heading_rms_error", "path_error_rms", "pelvis_height_error_max",
                    "friction_ratio_max_true", "slip_events", "qp_fallbacks", "realtime_factor"]
-RUN_COLUMNS = (["id", "scenario", "mu", "board_mass", "speed", "slope", "noise", "seed", "exit_code", "success",
+RUN_COLUMNS = (["id", "scenario", "mu", "board_mass", "rolling_resistance", "speed", "slope", "noise", "seed", "exit_code", "success",
                 "fell", "fall_time_s", "mean_speed_last_10s"] + SUMMARY_METRICS)
 
 
-def plan(scenario, mus, noises, seeds, board_masses=(None,), speeds=(None,), slopes=(None,)):
-    """Every combination as a setting dict with a run id; mu, board mass, speed or slope None means the scenario's
-    default."""
+def plan(scenario, mus, noises, seeds, board_masses=(None,), speeds=(None,), slopes=(None,), crrs=(None,)):
+    """Every combination as a setting dict with a run id; mu, board mass, speed, slope or rolling resistance None
+    means the scenario's default."""
     runs = []
-    combos = itertools.product(mus, board_masses, speeds, slopes, noises, seeds)
-    for k, (mu, mass, speed, slope, noise, seed) in enumerate(combos):
+    combos = itertools.product(mus, board_masses, crrs, speeds, slopes, noises, seeds)
+    for k, (mu, mass, crr, speed, slope, noise, seed) in enumerate(combos):
         name = f"{k:04d}_{scenario}_mu{mu if mu is not None else 'default'}"
         if mass is not None:
             name += f"_board{mass}kg"
+        if crr is not None:
+            name += f"_crr{crr}"
         if speed is not None:
             name += f"_speed{speed}"
         if slope is not None:
             name += f"_slope{slope}"
         runs.append({"id": f"{name}_noise{noise}_seed{seed}", "index": k, "scenario": scenario, "mu": mu,
-                     "board_mass": mass, "speed": speed, "slope": slope, "noise": noise, "seed": seed})
+                     "board_mass": mass, "rolling_resistance": crr, "speed": speed, "slope": slope, "noise": noise, "seed": seed})
     return runs
 
 
@@ -65,6 +67,8 @@ def job_line(run, out_dir, root, build, duration, netns=True, extra_args=()):
         cmd += ["--mu", repr(run["mu"])]
     if run.get("board_mass") is not None:
         cmd += ["--board-mass", repr(run["board_mass"])]
+    if run.get("rolling_resistance") is not None:
+        cmd += ["--rolling-resistance", repr(run["rolling_resistance"])]
     if run.get("speed") is not None:
         cmd += ["--speed", repr(run["speed"])]
     if run.get("slope") is not None:
@@ -146,6 +150,7 @@ def run_row(run):
     metrics = read_metrics(run["dir"])
     fell = bool(metrics.get("fell")) if metrics else None
     row = {"id": run["id"], "scenario": run["scenario"], "mu": run["mu"], "board_mass": run.get("board_mass"),
+           "rolling_resistance": run.get("rolling_resistance"),
            "speed": run.get("speed"), "slope": run.get("slope"), "noise": run["noise"], "seed": run["seed"],
            "exit_code": exit_code, "success": exit_code == 0 and metrics is not None and fell is False,
            "fell": fell, "fall_time_s": metric_value(metrics, "fall_time_s"),
@@ -160,12 +165,13 @@ def summarise(rows):
     many, the mean fall time), the runs that did not complete, and the mean of each metric over the successes."""
     groups = {}
     for row in rows:
-        key = (row["scenario"], row["mu"], row["board_mass"], row.get("speed"), row.get("slope"), row["noise"])
+        key = (row["scenario"], row["mu"], row["board_mass"], row.get("rolling_resistance"), row.get("speed"),
+               row.get("slope"), row["noise"])
         groups.setdefault(key, []).append(row)
     table = []
-    for (scenario, mu, mass, speed, slope, noise), members in groups.items():
+    for (scenario, mu, mass, crr, speed, slope, noise), members in groups.items():
         fallen = [r for r in members if r["fell"] and r["exit_code"] == 1]
-        out = {"scenario": scenario, "mu": mu, "board_mass": mass, "speed": speed, "slope": slope, "noise": noise,
+        out = {"scenario": scenario, "mu": mu, "board_mass": mass, "rolling_resistance": crr, "speed": speed, "slope": slope, "noise": noise,
                "runs": len(members), "successes": sum(r["success"] for r in members), "falls": len(fallen)}
         out["failed"] = out["runs"] - out["successes"] - out["falls"]
         out["success_rate"] = out["successes"] / out["runs"]
@@ -205,7 +211,7 @@ def write_markdown(path, rows, columns, title):
             f.write("| " + " | ".join(fmt(row[c]) for c in columns) + " |\n")
 
 
-SUMMARY_COLUMNS = (["scenario", "mu", "board_mass", "speed", "slope", "noise", "runs", "successes", "success_rate",
+SUMMARY_COLUMNS = (["scenario", "mu", "board_mass", "rolling_resistance", "speed", "slope", "noise", "runs", "successes", "success_rate",
                     "falls", "fall_time_s_mean", "failed", "seeds"] + SUMMARY_METRICS)
 
 

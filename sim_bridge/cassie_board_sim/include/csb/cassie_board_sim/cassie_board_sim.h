@@ -17,6 +17,7 @@
 #include <csb/robot_output_t.hpp>
 
 #include "csb/cassie_board_sim/model_variation.h"
+#include "csb/cassie_board_sim/wheel_rolling_resistance.h"
 
 namespace csb {
 
@@ -44,7 +45,7 @@ class CassieBoardSim {
   // fills `error` when the pose cannot be solved.
   bool ResetToStandingPose(std::string* error);
 
-  // Sweeps: pad friction and board mass (model_variation.h). Call before ResetToStandingPose.
+  // Sweeps: pad friction, board mass, rolling resistance and slope (model_variation.h). Call before ResetToStandingPose.
   bool ApplyVariation(const ModelVariation& v, std::string* error) {
     if (!ApplyModelVariation(v, model_.get(), data_.get(), error)) return false;
     if (!std::isnan(v.slope)) slope_ = v.slope;
@@ -78,10 +79,15 @@ class CassieBoardSim {
   void ReadGroundTruth(ground_truth_t* out) const;
 
   const mjModel* model() const { return model_.get(); }
+  // Each wheel's rolling resistance at the ground, N, as set after the last solve (back left, back right, front
+  // left, front right).
+  std::array<double, WheelRollingResistance::kNumWheels> RollingResistanceForces() const {
+    return rolling_.ResistingForces(model_.get());
+  }
   mjData* data() { return data_.get(); }
 
  private:
-  CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex& index);
+  CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex& index, const WheelRollingResistance& rolling);
   double PelvisYaw() const;
   double BoardYaw() const;
   void PlaceStanceAtStartPose();
@@ -90,6 +96,7 @@ class CassieBoardSim {
   MjModelPtr model_;
   MjDataPtr data_;
   SimIndex index_;
+  WheelRollingResistance rolling_;  // the wheels' dry friction, set from their loads after every solve
   int64_t step_count_ = 0;
   double slope_ = 0.0;       // rad, the ground's tilt about world x (ApplyVariation): the stance is tilted with it
   bool has_start_pose_ = false;
