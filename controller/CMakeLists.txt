@@ -2,7 +2,7 @@ add_subdirectory(qp)
 
 # The balance law, safety and the LCM node; the controller's main only wires them.
 add_library(csb_controller src/controller_config.cc src/balance_controller.cc src/safety_monitor.cc
-            src/ride_planner.cc src/cycle_average.cc src/operator_command_gate.cc
+            src/ride_planner.cc src/gait_sway.cc src/cycle_average.cc src/operator_command_gate.cc
             src/controller_node.cc src/path_follower.cc src/sample_pairing.cc src/state_predictor.cc
             src/lcm_adapters.cc src/held_operator_commands.cc)
 target_include_directories(csb_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -46,7 +46,8 @@ qp:
   max_iterations: 60
 
 ride:
-  frequency: 6.0                # rad/s, w of the drive gait at rest (about 1 Hz)
+  frequency: 8.0                # rad/s, w of the drive gait at rest (1.3 Hz): with the rotor at its acceleration
+                                # limit the thrust near rest is 0.056 a_p rotor_acceleration_max, w only sets a_r
   frequency_max: 10.0           # rad/s, w from frequency_full_speed up: thrust grows as w^2 at a given swing
   frequency_full_speed: 0.8     # m/s
   amplitude_max: 0.2            # rad, |a|, the speed loop's signed thrust command
@@ -55,16 +56,21 @@ ride:
   board_yaw_per_rotor: 0.8      # the board's heading rocks by this times the rotor's swing (the rider's yaw inertia
                                 # is the larger): at speed v it sways the path sideways at v w 0.8 a_r, held to the
                                 # pad's swing budget
-  rotor_acceleration_max: 8     # rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads
+  rotor_acceleration_max: 16    # rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads, with the
+                                # sway ridden out (docs/controller.md, "Limits")
+  sway_anticipation: 1.0        # share of the gait's periodic sway the CoM rides out (0: it follows the feet):
+                                # the CoM path that keeps the centre of pressure at the feet's centre
   stop_speed: 0.03              # m/s: asked for rest and this slow, the gait stops
   stand_brake_speed: 0.1        # m/s: standing on a board rolling faster than this (pushed, or after a ride), or
                                 # without a fresh operator command: brake to stop_speed first
   offset_max: 0.16              # rad, |c|, steering offset
   offset_rate: 1.0              # rad/s, slew limit on c
   hip_yaw_limit: 0.3            # rad, |a| + |c| (joint range 0.39)
-  swing_budget: 0.33            # the swinging pad's 2 a_p turns the board by tan(2 a_p) / 2l; at speed v the feet
+  swing_budget: 0.6             # the swinging pad's 2 a_p turns the board by tan(2 a_p) / 2l; at speed v the feet
                                 # carry v^2 tan(2 a_p) / 2l sideways at the gait frequency, unleaned: this share of
-                                # g min(foot_half_length / com_height, mu) (0.3 m/s^2 with the values here)
+                                # g min(foot_half_length / com_height, mu) (0.55 m/s^2 with the values here), less
+                                # the turn's own v^2 tan(c) / l. With the sway ridden out the centre of pressure
+                                # stays central (1/3 was the most the feet held while the CoM followed them)
   foot_half_length: 0.08        # m, half the toe-heel distance of a foot (models/cassie.xml: 0.16 m)
   amplitude_rate: 0.2           # rad/s, slew limit on a
   kv: 3.0                       # rad per m/s, eq. 19: a = -kv (v - v_d)

@@ -67,12 +67,19 @@ void BalanceController::DesiredWrench(const BalanceState& state, const BalanceRe
   const Eigen::Vector3d board_y(-s, c, 0.0);
   Eigen::Vector3d com_d = feet + Eigen::Vector3d(c * offset.x() - s * offset.y(), s * offset.x() + c * offset.y(), 0);
   com_d += h * (std::sin(ref.lean) * board_y + std::cos(ref.lean) * Eigen::Vector3d::UnitZ());
+  // The gait's periodic sway: the CoM rides a smaller path than the feet, the centre of pressure stays central.
+  com_d.head<2>() += ref.sway_offset;
+  Eigen::Vector3d com_velocity_d = feet_velocity;
+  com_velocity_d.head<2>() += ref.sway_velocity;
+  Eigen::Vector3d com_acceleration_d = ref.com_acceleration;
+  com_acceleration_d.head<2>() += ref.sway_acceleration;
   out->com = kin_.com;
   out->com_desired = com_d;
 
   const double m = model_.total_mass();
-  const Eigen::Vector3d force = m * (ref.com_acceleration - model_.gravity()) - config_.gains.kp_com.cwiseProduct(kin_.com - com_d) -
-                                config_.gains.kd_com.cwiseProduct(kin_.com_velocity - feet_velocity);
+  const Eigen::Vector3d force = m * (com_acceleration_d - model_.gravity()) -
+                                config_.gains.kp_com.cwiseProduct(kin_.com - com_d) -
+                                config_.gains.kd_com.cwiseProduct(kin_.com_velocity - com_velocity_d);
 
   // Desired pelvis orientation: upright, yawed so that the rotor angle psi follows its reference.
   const Eigen::Matrix3d R = kin_.pelvis_rotation;

@@ -68,6 +68,8 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   ride.amplitude_max = r.AtLeast("ride.amplitude_max", 0);
   ride.rotor_amplitude_max = r.AtLeast("ride.rotor_amplitude_max", 0);
   ride.rotor_acceleration_max = r.AtLeast("ride.rotor_acceleration_max", 0.01);
+  ride.sway_anticipation = r.Number("ride.sway_anticipation", 0.0, 1.0);
+  ride.com_height = c.target.com_height;
   ride.pad_amplitude_max = r.AtLeast("ride.pad_amplitude_max", 0);
   ride.board_yaw_per_rotor = r.AtLeast("ride.board_yaw_per_rotor", 0.01);
   ride.stop_speed = r.AtLeast("ride.stop_speed", 0.001);

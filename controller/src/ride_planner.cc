@@ -26,10 +26,18 @@ constexpr double kSteeringLead = 0.3;  // s
 // No-slip limit of the swinging pad's half swing: the pad swings by 2a about the steering offset, which swings the
 // curvature by tan(2a) / 2l and the feet's lateral acceleration by v^2 tan(2a) / 2l, at the gait frequency (too
 // fast to lean into). That must stay inside the budget of swing_acceleration_max.
-double RidePlanner::NoSlipAmplitude(double speed) const {
+double RidePlanner::NoSlipAmplitude(double speed, double budget) const {
   const double v2 = speed * speed;
   if (v2 < 1e-6) return s_.amplitude_max;
-  return 0.5 * std::atan(2.0 * s_.half_axle_distance * s_.swing_acceleration_max / v2);
+  return 0.5 * std::atan(2.0 * s_.half_axle_distance * budget / v2);
+}
+
+// The lateral budget left to the gait's swing in a turn: the feet carry the turn's own lateral acceleration v^2
+// kappa (kappa = tan(c) / l from the steering offset) as well; the lean tilts the CoM into the steady turn, but the
+// steering changes faster than the lean follows, so the gait gives way to the turn.
+double RidePlanner::SwingBudget(double speed, double c) const {
+  const double turn = speed * speed * std::fabs(std::tan(c)) / s_.half_axle_distance;
+  return std::max(0.0, s_.swing_acceleration_max - turn);
 }
 
 // Thrust of the drive gait grows as w^2 at a given swing (simplified model, docs/controller.md), while the swing's
@@ -137,12 +145,12 @@ RidePlanner::Gait RidePlanner::ShapeGait(double a, double c, double speed, doubl
   // At speed the rotor's reaction also rocks the board's heading, by about board_yaw_per_rotor a_r, which sways its
   // path sideways at v times that rocking's rate: v w board_yaw_per_rotor a_r, held to the same budget as the pad's
   // swing.
-  const double rocking_limit =
-      s_.swing_acceleration_max / (s_.board_yaw_per_rotor * w * std::max(std::fabs(speed), 1e-3));
+  const double budget = SwingBudget(speed, c);
+  const double rocking_limit = budget / (s_.board_yaw_per_rotor * w * std::max(std::fabs(speed), 1e-3));
   g.rotor = std::min({std::fabs(a), s_.rotor_amplitude_max, room, s_.rotor_acceleration_max / (w * w), rocking_limit});
   // Hips: the swinging pad's leg turns by 2 a_p - a_r, the other leg by -a_r (its pad stays at the offset).
   const double pad_max =
-      std::max(0.0, std::min({NoSlipAmplitude(speed), s_.pad_amplitude_max, 0.5 * (room + g.rotor)}));
+      std::max(0.0, std::min({NoSlipAmplitude(speed, budget), s_.pad_amplitude_max, 0.5 * (room + g.rotor)}));
   g.pad = std::clamp(a, -pad_max, pad_max);
   const double swing = 2.0 * std::fabs(g.pad) - g.rotor;
   if (a >= 0) {
@@ -191,6 +199,11 @@ void RidePlanner::Update(int64_t utime, bool riding, bool command_fresh, const B
   const double w = Frequency(b.speed);
   phase_ = std::fmod(phase_ + w * dt, 2.0 * M_PI);
   const Gait gait = ShapeGait(amplitude_, c, b.speed, w);
+  sway_.Update(Eigen::Vector2d(b.xd, b.yd), phase_, w, dt);
+  const SwayReference sway = sway_.Reference(s_.com_height, kGravity, s_.sway_anticipation);
+  ref->sway_offset = sway.offset;
+  ref->sway_velocity = sway.velocity;
+  ref->sway_acceleration = sway.acceleration;
 
   const double sn = std::sin(phase_), cs = std::cos(phase_);
   ref->psi = gait.rotor * sn;

@@ -35,7 +35,8 @@ csb_add_gtest(test_controller_node SOURCES test_controller_node.cc LIBS csb_cont
         ASampleIsTickedOnceHoweverOftenItComes ThePredictionHorizonFollowsTheMeasuredTransportDelay)
 
 # The riding gaits and outer loops (controller.ride.*), with the shipped settings.
-csb_add_gtest(test_ride_planner SOURCES test_ride_planner.cc test_cycle_average.cc test_fitted_snakeboard_parameters.cc
+csb_add_gtest(test_ride_planner SOURCES test_ride_planner.cc test_cycle_average.cc test_gait_sway.cc
+                                    test_fitted_snakeboard_parameters.cc
   LIBS csb_controller DEFINES ${controller_config_defines} PREFIX controller.ride.)
 
 # Operator commands held until the message time they carry.

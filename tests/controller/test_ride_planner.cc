@@ -93,6 +93,44 @@ TEST_F(RidePlannerTest, RotorSwingShrinksWithSpeedToTheRockingBudget) {
   EXPECT_LE(debug_.rotor_amplitude * debug_.frequency * debug_.frequency, settings_.rotor_acceleration_max + 1e-9);
 }
 
+// In a turn the feet carry the turn's lateral acceleration v^2 tan(c) / l as well: the gait's swing gets what is
+// left of the budget, so the rotor's rocking and the pad's swing shrink.
+TEST_F(RidePlannerTest, TurningLeavesTheGaitLessOfTheLateralBudget) {
+  cmd_.speed_loop = true;
+  cmd_.desired_speed = 1.5;
+  board_.speed = board_.yd = 0.8;
+  Run(3.0);
+  const double straight_rotor = debug_.rotor_amplitude, straight_pad = debug_.pad_amplitude;
+  cmd_.heading_loop = true;
+  cmd_.desired_heading_rate = turn_rate_ = 0.3;  // rad/s, a left turn the board follows exactly
+  Run(3.0);
+  const double c = debug_.offset;
+  ASSERT_GT(std::fabs(c), 0.05);
+  const double turn = 0.8 * 0.8 * std::fabs(std::tan(c)) / settings_.half_axle_distance;
+  const double left = std::max(0.0, settings_.swing_acceleration_max - turn);
+  EXPECT_LT(debug_.rotor_amplitude, straight_rotor);
+  EXPECT_LT(std::fabs(debug_.pad_amplitude), std::fabs(straight_pad));
+  const double rocking = 0.8 * debug_.frequency * settings_.board_yaw_per_rotor * debug_.rotor_amplitude;
+  EXPECT_NEAR(rocking, left, 1e-9);
+}
+
+// The board swaying at the gait frequency moves the CoM reference off the feet's centre after one period, against
+// the sway (gait_sway.h); a board rolling straight and steady leaves it there.
+TEST_F(RidePlannerTest, TheCoMReferenceRidesOutTheBoardsSway) {
+  cmd_.speed_loop = true;
+  cmd_.desired_speed = 0.5;
+  Run(2.0);
+  EXPECT_LT(ref_.sway_offset.norm(), 1e-6);
+  double worst = 0.0;
+  for (int k = 0; k < 8000; ++k) {
+    board_.xd = 0.02 * debug_.frequency * std::cos(debug_.phase);  // 2 cm of sway along world x, in phase
+    Run(kDt);
+    if (k > 6000) worst = std::min(worst, ref_.sway_offset.x() * std::sin(debug_.phase));
+  }
+  EXPECT_LT(worst, -0.005);  // opposite the sway, a large share of its 0.02 m
+  EXPECT_GT(worst, -0.02);
+}
+
 // Braking is not the forward gait half a period later: the back pad swings in phase with the rotor and the front
 // pad holds still, which pushes the board towards its back pad (common/snakeboard, tests/snakeboard).
 TEST_F(RidePlannerTest, BrakingGaitSwingsTheBackPadInPhaseWithTheRotor) {

@@ -30,6 +30,8 @@ struct BalanceReference {
   Eigen::Vector2d hip_yaw_rate{0, 0};
   double lean = 0.0;                   // rad, CoM tilt about the board axis, positive to the board's +y side
   Eigen::Vector3d com_acceleration{0, 0, 0};  // feedforward: the board's acceleration under the feet, world
+  // The drive gait's sway ridden out (gait_sway.h): moves the CoM reference off the feet's centre, world.
+  Eigen::Vector2d sway_offset{0, 0}, sway_velocity{0, 0}, sway_acceleration{0, 0};
 };
 
 struct BalanceOutput {

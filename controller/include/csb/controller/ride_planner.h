@@ -17,6 +17,7 @@
 
 #include "csb/controller/balance_controller.h"
 #include "csb/controller/cycle_average.h"
+#include "csb/controller/gait_sway.h"
 #include "csb/controller/path_follower.h"
 #include "csb/controller/ride_inputs.h"
 #include "csb/controller/ride_settings.h"
@@ -56,7 +57,8 @@ class RidePlanner {
     double rotor = 0, pad = 0, front = 0, back = 0;
   };
   Gait ShapeGait(double a, double c, double speed, double w) const;
-  double NoSlipAmplitude(double speed) const;
+  double NoSlipAmplitude(double speed, double budget) const;
+  double SwingBudget(double speed, double c) const;
   double Frequency(double speed) const;
   void AverageOverCycle(const BoardState& board, double dt);
 
@@ -70,6 +72,7 @@ class RidePlanner {
   // The steering loops act on means over one gait period, of the board and of the references alike.
   CycleAverage heading_, heading_d_, lateral_, lateral_d_;
   CycleAverage position_y_;  // the board's world y, for the path frame (lateral_ holds x)
+  GaitSway sway_;            // the board's sway at the gait frequency, which the CoM rides out
   PathFollower path_;
   PathTracking tracking_;
   double speed_ = 0;

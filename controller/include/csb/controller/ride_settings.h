@@ -21,6 +21,8 @@ struct RideSettings {
   double swing_acceleration_max;  // m/s^2, lateral acceleration of the swinging pad (no-slip limit on its swing),
                                   // derived: swing_budget of the balance budget g * foot_half_length / com_height
                                   // or of the friction budget g * mu, whichever is smaller
+  double sway_anticipation;  // share in [0, 1] of the gait's sway the CoM rides out (gait_sway.h); 0: follows the feet
+  double com_height;         // m, the balance target's (target.com_height): the pendulum of the sway's CoM path
   double kv;                 // rad per m/s, speed loop
   double ki_speed;           // rad per m, integral of the speed error (0: eq. 19 as printed)
   double k_heading;          // 1/s: heading rate asked per rad of heading error (eq. 20 scheduled with speed)
