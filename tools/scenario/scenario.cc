@@ -10,8 +10,8 @@
 namespace csb::scenario {
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names = {"stand",  "push",   "velocity", "stop",
-                                                   "incline", "circle", "sinusoid", "obstacles"};
+  static const std::vector<std::string> names = {"stand",  "push",   "velocity", "stop",     "incline",
+                                                   "circle", "sinusoid", "obstacles", "coast"};
   return names;
 }
 
@@ -55,6 +55,13 @@ ScenarioSpec NamedScenario(const std::string& name) {
     s.desired_speed = 0.3;
     s.obstacles = {{-0.1, 2.5, 0.2}, {0.1, 5.5, 0.2}};  // sim_bridge adds them to the scene
     s.path_kind = PathKind::kPaperLobes;
+  } else if (name == "coast") {
+    // Coast-down (tools/identify --coast): the rider stands on the rolling board with the drive gait off, as in
+    // the sinusoid; the heading and lateral loops keep it straight. Standing mode would brake the board.
+    s.duration_s = 15.0;
+    s.initial_speed = 1.0;
+    s.desired_speed = 1.0;
+    s.drive = false;
   } else {
     throw std::invalid_argument("unknown scenario '" + name + "'");
   }

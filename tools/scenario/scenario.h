@@ -25,7 +25,7 @@ enum class HeadingLaw { kConstant, kRamp, kSine };
 enum class PathKind { kNone, kWaypoints, kPaperLobes, kPlanned };
 
 struct ScenarioSpec {
-  std::string name = "spec";    // stand, push, velocity, stop, incline, circle, sinusoid, obstacles
+  std::string name = "spec";    // stand, push, velocity, stop, incline, circle, sinusoid, obstacles, coast
   std::string scene = "scene_flat.xml";  // file name in models/
   double duration_s = 20.0;
   double desired_speed = 0.5;   // m/s, signed along the board's heading
