@@ -19,7 +19,7 @@ RATES = ["xd", "yd", "thetad", "psid", "phi_bd", "phi_fd"]
 def simulate(out_csv, params, duration, period):
     """Runs snakeboard_sim with a gait whose rotor and pads run at different frequencies, so that the rotor and
     pad inertias and the axle distance all shape the motion; returns the CSV rows as numpy columns."""
-    sim = os.path.join(tool_paths.BUILD_DIR, "common", "snakeboard", "snakeboard_sim")
+    sim = os.path.join(tool_paths.BUILD_DIR, "tools", "snakeboard_sim", "snakeboard_sim")
     args = [sim, "--gait", "drive", "--a", "0.8,0.6,0.5", "--w", "2.3,1.1,1.7", "--phase", "0,0.4,0",
             "--duration", str(duration), "--dt", "0.001", "--output-period", str(period), "--csv", out_csv,
             "--initial", "0,0,0.3,0.2,0.05,0"]

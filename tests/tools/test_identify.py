@@ -14,7 +14,7 @@ from csb_tools import lcm_log
 from csb.board_sensors_t import board_sensors_t
 
 IDENTIFY = os.path.join(tool_paths.BUILD_DIR, "tools", "identify")
-SIM = os.path.join(tool_paths.BUILD_DIR, "common", "snakeboard", "snakeboard_sim")
+SIM = os.path.join(tool_paths.BUILD_DIR, "tools", "snakeboard_sim", "snakeboard_sim")
 TRUE = {"m": 8.0, "l": 0.16, "J": 0.03, "Jr": 0.11, "Jw": 0.003}   # defaults: 6, 0.2, 0.016, 0.072, 0.0013
 VELOCITY_NOISE = 0.005  # m/s per axis
 
