@@ -1,6 +1,7 @@
 #include "csb/snakeboard/dynamics.h"
 
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -137,6 +138,90 @@ TEST(Dynamics, InclinePullsTheBoardDownhill) {
   ASSERT_EQ(TorqueAccelerations(params, s, Vector3::Zero(), &acc), Status::kOk);
   EXPECT_NEAR(acc.qdd[kX], -params.g * std::sin(0.1), 1e-12);
   EXPECT_NEAR(acc.qdd[kY], 0.0, 1e-12);
+}
+
+// Board along heading 0.7 with the pads straight, rolling at v along its axis.
+State StraightRoll(double v) {
+  State s;
+  s.q << 0.3, -0.2, 0.7, 0.0, 0.0, 0.0;
+  s.qd << v * std::cos(0.7), v * std::sin(0.7), 0.0, 0.0, 0.0, 0.0;
+  return s;
+}
+
+double AxialAcceleration(const State& s, const Accelerations& acc) {
+  return acc.qdd[kX] * std::cos(s.q[kTheta]) + acc.qdd[kY] * std::sin(s.q[kTheta]);
+}
+
+TEST(Dynamics, RollingResistanceDeceleratesAStraightBoardAtCrrG) {
+  Parameters params;
+  params.rolling_resistance = 0.005;
+  for (double v : {1.0, 0.2, -0.5}) {
+    const State s = StraightRoll(v);
+    Accelerations acc;
+    ASSERT_EQ(TorqueAccelerations(params, s, Vector3::Zero(), &acc), Status::kOk);
+    EXPECT_NEAR(AxialAcceleration(s, acc), -std::copysign(0.005 * 9.81, v), 1e-12) << v;
+    EXPECT_NEAR(-acc.qdd[kX] * std::sin(0.7) + acc.qdd[kY] * std::cos(0.7), 0.0, 1e-12) << "no sideways push";
+    EXPECT_NEAR(acc.qdd[kTheta], 0.0, 1e-12) << "no turn";
+  }
+  // Near rest the resistance fades as tanh(v / 5 mm/s); at rest there is none.
+  const State slow = StraightRoll(0.005);
+  Accelerations acc;
+  ASSERT_EQ(TorqueAccelerations(params, slow, Vector3::Zero(), &acc), Status::kOk);
+  EXPECT_NEAR(AxialAcceleration(slow, acc), -0.005 * 9.81 * std::tanh(1.0), 1e-12);
+  ASSERT_EQ(TorqueAccelerations(params, StraightRoll(0.0), Vector3::Zero(), &acc), Status::kOk);
+  EXPECT_EQ(acc.qdd.head<3>().norm(), 0.0);
+}
+
+TEST(Dynamics, RollingDampingAddsASpeedProportionalDeceleration) {
+  Parameters params;
+  params.rolling_resistance = 0.004;
+  params.rolling_damping = 0.03;
+  const State s = StraightRoll(0.8);
+  Accelerations shape_acc;
+  ASSERT_EQ(ShapeAccelerations(params, s, ShapeSample{}, &shape_acc), Status::kOk);
+  EXPECT_NEAR(AxialAcceleration(s, shape_acc), -(0.004 * 9.81 + 0.03 * 0.8), 1e-12);
+}
+
+TEST(Dynamics, RollingResistanceOnAnInclineTakesTheNormalLoad) {
+  Parameters params;
+  params.incline = 0.2;
+  params.rolling_resistance = 0.01;
+  State s;  // board along world x, the slope's direction, rolling uphill at 0.5 m/s
+  s.qd[kX] = 0.5;
+  Accelerations acc;
+  ASSERT_EQ(TorqueAccelerations(params, s, Vector3::Zero(), &acc), Status::kOk);
+  EXPECT_NEAR(acc.qdd[kX], -9.81 * (std::sin(0.2) + 0.01 * std::cos(0.2)), 1e-12);
+}
+
+// Turned pads: the loss acts along each wheel, never across it, so the lateral multipliers are those of the
+// lossless board decelerated by the same amount, and it takes power: qd . M (qdd_lossy - qdd_lossless) < 0.
+TEST(Dynamics, RollingLossOnTurnedPadsOnlyTakesPower) {
+  Parameters lossless, lossy = lossless;
+  lossy.rolling_resistance = 0.01;
+  lossy.rolling_damping = 0.05;
+  State s = MovingState(0.3, -0.2);
+  ASSERT_EQ(ProjectOntoConstraints(lossless, ProjectionMode::kAllVelocities, &s), Status::kOk);
+  Accelerations a0, a1;
+  ASSERT_EQ(TorqueAccelerations(lossless, s, Vector3(0.01, 0.002, -0.001), &a0), Status::kOk);
+  ASSERT_EQ(TorqueAccelerations(lossy, s, Vector3(0.01, 0.002, -0.001), &a1), Status::kOk);
+  const double power = lossless.m * s.qd.head<2>().dot((a1.qdd - a0.qdd).head<2>()) +
+                       (lossless.J + lossless.Jr + 2 * lossless.Jw) * s.qd[kTheta] * (a1.qdd - a0.qdd)[kTheta] +
+                       lossless.Jr * s.qd[kPsi] * (a1.qdd - a0.qdd)[kTheta] +
+                       lossless.Jw * (s.qd[kPhiB] + s.qd[kPhiF]) * (a1.qdd - a0.qdd)[kTheta] +
+                       lossless.Jr * (s.qd[kTheta] + s.qd[kPsi]) * (a1.qdd - a0.qdd)[kPsi] +
+                       lossless.Jw * (s.qd[kTheta] + s.qd[kPhiB]) * (a1.qdd - a0.qdd)[kPhiB] +
+                       lossless.Jw * (s.qd[kTheta] + s.qd[kPhiF]) * (a1.qdd - a0.qdd)[kPhiF];
+  // The power of the two axle forces, each -(Crr N tanh(v/v0) + m b v / 2) v at its rolling speed v.
+  double expected = 0.0;
+  for (const auto& [offset, phi] : {std::pair{-lossless.l, s.q[kPhiB]}, std::pair{lossless.l, s.q[kPhiF]}}) {
+    const double th = s.q[kTheta], thd = s.qd[kTheta];
+    const double vx = s.qd[kX] - offset * std::sin(th) * thd, vy = s.qd[kY] + offset * std::cos(th) * thd;
+    const double v = std::cos(th + phi) * vx + std::sin(th + phi) * vy;
+    expected -= (0.01 * 0.5 * lossless.m * 9.81 * std::tanh(v / kRollingSmoothingSpeed) + 0.5 * lossless.m * 0.05 * v) * v;
+  }
+  EXPECT_LT(expected, -0.01);
+  EXPECT_NEAR(power, expected, 1e-12);
+  EXPECT_LT(ConstraintResidual(lossy, s).norm(), 1e-14);
 }
 
 }  // namespace

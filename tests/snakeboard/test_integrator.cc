@@ -1,6 +1,7 @@
 #include "csb/snakeboard/integrator.h"
 
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -99,6 +100,72 @@ TEST(Integrator, HeldShapeConservesKineticEnergy) {
     ASSERT_EQ(StepGait(params, InputMode::kShape, held, k * 1e-3, 1e-3, StepOptions{}, &state), Status::kOk);
   }
   EXPECT_NEAR(KineticEnergy(params, state), initial, 1e-10 * initial);
+}
+
+// Zero torques with the wheels' losses: the kinetic energy never grows, step after step, and what it loses is
+// the work of the two axle forces (each -(Crr N tanh(v / v0) + m b v / 2) at its rolling speed v), integrated
+// here by the trapezoidal rule over the 1 ms steps.
+TEST(Integrator, ZeroTorqueWithRollingLossesLosesExactlyTheLossesWork) {
+  Parameters params;
+  params.rolling_resistance = 0.01;
+  params.rolling_damping = 0.05;
+  State state;
+  state.q << 0.0, 0.0, 0.4, 0.0, 0.3, -0.5;
+  state.qd << 0.6, -0.3, 0.3, 1.0, -0.2, 0.1;
+  ASSERT_EQ(ProjectOntoConstraints(params, ProjectionMode::kAllVelocities, &state), Status::kOk);
+  const auto loss_power = [&](const State& s) {
+    double power = 0.0;
+    for (const auto& [offset, phi] : {std::pair{-params.l, s.q[kPhiB]}, std::pair{params.l, s.q[kPhiF]}}) {
+      const double th = s.q[kTheta], thd = s.qd[kTheta];
+      const double v = std::cos(th + phi) * (s.qd[kX] - offset * std::sin(th) * thd) +
+                       std::sin(th + phi) * (s.qd[kY] + offset * std::cos(th) * thd);
+      const double normal = 0.5 * params.m * params.g;
+      power -= (params.rolling_resistance * normal * std::tanh(v / kRollingSmoothingSpeed) +
+                0.5 * params.m * params.rolling_damping * v) *
+               v;
+    }
+    return power;
+  };
+  const double initial = KineticEnergy(params, state);
+  const TorqueSamples zero{Vector3::Zero(), Vector3::Zero(), Vector3::Zero()};
+  const double dt = 1e-3;
+  double previous = initial, work = 0.0, largest_rise = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const double p0 = loss_power(state);
+    ASSERT_EQ(StepTorque(params, zero, dt, StepOptions{}, &state), Status::kOk) << "t = " << k * dt;
+    work += 0.5 * dt * (p0 + loss_power(state));
+    const double energy = KineticEnergy(params, state);
+    largest_rise = std::max(largest_rise, energy - previous);
+    previous = energy;
+  }
+  EXPECT_LT(largest_rise, 1e-14 * initial) << "the kinetic energy grew in some step";
+  EXPECT_LT(work, -0.2 * initial) << "the losses took a fifth of the energy at least";
+  EXPECT_NEAR(previous - initial, work, 1e-4 * std::abs(work));
+}
+
+// A straight board coasting from 1 m/s: u(t) = (u0 + c/b) exp(-b t) - c/b with c = g Crr, until it stops at
+// t = ln(1 + b u0 / c) / b (14.05 s here); then it stays at rest.
+TEST(Integrator, StraightCoastFollowsTheClosedFormAndComesToRest) {
+  Parameters params;
+  params.rolling_resistance = 0.005;
+  params.rolling_damping = 0.05;
+  const SinusoidalGait straight = test::ConstantShape(0.0, 0.0, 0.0);
+  State state;
+  state.q[kTheta] = 1.2;
+  state.qd << std::cos(1.2), std::sin(1.2), 0.0, 0.0, 0.0, 0.0;
+  const double c = params.g * params.rolling_resistance, b = params.rolling_damping;
+  const double stop = std::log(1.0 + b / c) / b;
+  ASSERT_NEAR(stop, 14.05, 0.01);
+  double t = 0.0;
+  for (int k = 0; k < 16500; ++k, t = k * 1e-3) {
+    const double u = state.qd[kX] * std::cos(1.2) + state.qd[kY] * std::sin(1.2);
+    if (k % 1000 == 0 && t < stop - 0.5) {  // u above 0.02 m/s, where tanh(u / v0) is 1 to 1e-3
+      EXPECT_NEAR(u, (1.0 + c / b) * std::exp(-b * t) - c / b, 1e-4) << "t = " << t;
+    }
+    ASSERT_EQ(StepGait(params, InputMode::kShape, straight, t, 1e-3, StepOptions{}, &state), Status::kOk);
+  }
+  EXPECT_LT(state.qd.head<2>().norm(), 2e-3) << "at rest 2.4 s after the stop";
+  EXPECT_NEAR(state.q[kTheta], 1.2, 1e-12) << "straight";
 }
 
 TEST(Integrator, JumpingOverTheSingularConfigurationIsReported) {

@@ -40,6 +40,10 @@ TEST(SimFlags, BadValuesGetAClearError) {
   EXPECT_NE(error([](SimFlags* f) { f->dt = 0.0; }).find("dt"), std::string::npos);
   EXPECT_NE(error([](SimFlags* f) { f->dt = NAN; }).find("dt"), std::string::npos);
   EXPECT_NE(error([](SimFlags* f) { f->params.J = 0.0; }).find("J"), std::string::npos);
+  EXPECT_NE(error([](SimFlags* f) { f->params.rolling_resistance = -0.001; }).find("rolling_resistance"),
+            std::string::npos);
+  EXPECT_NE(error([](SimFlags* f) { f->params.rolling_damping = INFINITY; }).find("rolling_damping"),
+            std::string::npos);
   EXPECT_NE(error([](SimFlags* f) {
               f->amplitude = "0,1.5707963267948966,-1.5707963267948966";
               f->phase = "0,1.5707963267948966,1.5707963267948966";

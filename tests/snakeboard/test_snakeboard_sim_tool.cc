@@ -61,6 +61,8 @@ TEST(SnakeboardSimTool, BadFlagsExitNonZeroWithAMessage) {
       {"--gait hop", "unknown gait"},
       {"--input force", "--input"},
       {"--Jr -1", "Jr"},
+      {"--rolling-resistance -0.01", "rolling_resistance"},
+      {"--rolling-damping nan", "rolling_damping"},
       {"--no-such-flag 1", "no-such-flag"},
       {"--a 0,1.5707963267948966,-1.5707963267948966 --phase 0,1.5707963267948966,1.5707963267948966", "singular"},
   };
@@ -69,6 +71,25 @@ TEST(SnakeboardSimTool, BadFlagsExitNonZeroWithAMessage) {
     EXPECT_NE(r.exit_code, 0) << args;
     EXPECT_NE(r.output.find(message), std::string::npos) << args << " -> " << r.output;
   }
+}
+
+// A board held straight, coasting from 1 m/s with Crr 0.01: 1 - 0.0981 * 5 = 0.5095 m/s after 5 s, along +x.
+TEST(SnakeboardSimTool, RollingResistanceFlagSlowsACoastingBoard) {
+  const std::string csv = TempPath("coast.csv");
+  const Result r = RunSim("--a 0,0,0 --duration 5 --rolling-resistance 0.01 --initial 0,0,0,1,0,0 --csv " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(csv);
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  double t = 0, x = 0, y = 0, theta = 0, psi = 0, phi_b = 0, phi_f = 0, xd = 0;
+  ASSERT_EQ(std::sscanf(last.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &t, &x, &y, &theta, &psi, &phi_b, &phi_f,
+                        &xd),
+            8)
+      << last;
+  EXPECT_NEAR(t, 5.0, 1e-9);
+  EXPECT_NEAR(xd, 1.0 - 0.01 * 9.81 * 5.0, 1e-6);
+  EXPECT_NEAR(x, 5.0 - 0.5 * 0.01 * 9.81 * 25.0, 1e-5);
+  std::remove(csv.c_str());
 }
 
 TEST(SnakeboardSimTool, ReachingTheSingularConfigurationExitsWithTheTime) {

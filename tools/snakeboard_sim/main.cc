@@ -31,6 +31,12 @@ int main(int argc, char** argv) {
   app.add_option("--Jr", flags.params.Jr, "rotor yaw inertia [kg m^2]")->capture_default_str();
   app.add_option("--Jw", flags.params.Jw, "axle yaw inertia [kg m^2]")->capture_default_str();
   app.add_option("--incline", flags.params.incline, "slope about world y, +x uphill [rad]")->capture_default_str();
+  app.add_option("--rolling-resistance", flags.params.rolling_resistance,
+                 "rolling resistance Crr of the wheels, a fraction of each axle's load (0: lossless)")
+      ->capture_default_str();
+  app.add_option("--rolling-damping", flags.params.rolling_damping,
+                 "speed-proportional wheel loss [1/s] (a straight coast: g Crr + b v)")
+      ->capture_default_str();
   app.add_option("--initial", flags.initial, "x,y,theta,xd,yd,thetad");
   app.add_option("--csv", csv_path, "CSV output path");
   app.add_option("--plot", plot_path, "PNG of the path (runs the matplotlib script)");

@@ -19,7 +19,7 @@ struct SimFlags {
   double duration = 20.0;
   double dt = 1e-3;
   double output_period = 0.01;
-  Parameters params;            // --m --l --J --Jr --Jw --incline override the defaults
+  Parameters params;            // --m --l --J --Jr --Jw --incline --rolling-resistance --rolling-damping
 };
 
 // Parses exactly N comma-separated finite numbers. Returns an error sentence, empty on success.

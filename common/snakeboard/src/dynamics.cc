@@ -56,8 +56,29 @@ bool IsSingular(const AxleAngles& t) { return std::abs(t.cos_b) < kSingularCos &
 
 bool AllFinite(const State& state) { return state.q.allFinite() && state.qd.allFinite(); }
 
+// The wheels' rolling losses as a generalized force on (x, y, theta): Q = sum_i J_i^T F_i, with J_i the Jacobian
+// of axle point i (at -l and +l along the board) and F_i = -f_i e_i along its rolling direction
+// e_i = (cos(theta + phi_i), sin(theta + phi_i)), f_i = Crr N tanh(v_i / v0) + (m / 2) b v_i, N = m g cos(alpha) / 2
+// and v_i = e_i . pdot_i = xd cos(theta + phi_i) + yd sin(theta + phi_i) -+ l sin(phi_i) thd the axle's rolling
+// speed. Then J_i^T e_i = (cos(theta + phi_i), sin(theta + phi_i), -+ l sin(phi_i)). F_i is along the wheel and
+// the constraint force across it, so the two do not interact; the power -sum f_i v_i is never positive.
+Vector3 RollingLoss(const Parameters& params, const AxleAngles& t, const Vector6& qd) {
+  Vector3 loss = Vector3::Zero();
+  if (params.rolling_resistance == 0.0 && params.rolling_damping == 0.0) return loss;
+  const double dry = params.rolling_resistance * 0.5 * params.m * params.g * std::cos(params.incline);
+  const double viscous = 0.5 * params.m * params.rolling_damping;
+  const Vector3 direction_b(t.cos_world_b, t.sin_world_b, -params.l * t.sin_b);
+  const Vector3 direction_f(t.cos_world_f, t.sin_world_f, params.l * t.sin_f);
+  for (const Vector3* e : {&direction_b, &direction_f}) {
+    const double v = e->dot(qd.head<3>());
+    loss -= (dry * std::tanh(v / kRollingSmoothingSpeed) + viscous * v) * *e;
+  }
+  return loss;
+}
+
 // Solves diag(mass) gdd = force + Ag^T lambda together with Ag gdd = -Ad qd for (xdd, ydd, thdd, lambda_b,
-// lambda_f). Both forms of the dynamics reduce to this with a different yaw inertia and yaw force. The mass is
+// lambda_f). Both forms of the dynamics reduce to this with a different yaw inertia and yaw force; the rolling
+// losses are added to the force here. The mass is
 // diagonal, so the system is solved through its 2x2 Schur complement S = Ag M^-1 Ag^T:
 // lambda = S^-1 (-Ad qd - Ag M^-1 force), gdd = M^-1 (force + Ag^T lambda).
 Status SolveGroup(const Parameters& params, const Vector6& q, const Vector6& qd, const Vector3& mass,
@@ -74,9 +95,10 @@ Status SolveGroup(const Parameters& params, const Vector6& q, const Vector6& qd,
   if (!(std::abs(det) > kSingularSchurRelative * schur.trace() * schur.trace())) {
     return Status::kSingularConfiguration;
   }
-  const Vector2 rhs = -ConstraintRateTerm(params.l, axles, qd) - a_minv * force;
+  const Vector3 total_force = force + RollingLoss(params, axles, qd);
+  const Vector2 rhs = -ConstraintRateTerm(params.l, axles, qd) - a_minv * total_force;
   const Vector2 lambda = schur.inverse() * rhs;
-  const Vector3 gdd = inverse_mass.cwiseProduct(force + a.transpose() * lambda);
+  const Vector3 gdd = inverse_mass.cwiseProduct(total_force + a.transpose() * lambda);
   if (!gdd.allFinite() || !lambda.allFinite()) return Status::kSingularConfiguration;
   out->qdd.head<3>() = gdd;
   out->lambda = lambda;

@@ -26,6 +26,13 @@ std::string ValidateParameters(const Parameters& params) {
   if (!std::isfinite(params.incline) || std::abs(params.incline) >= M_PI / 2) {
     return "incline must be finite with |incline| < pi/2, got " + std::to_string(params.incline);
   }
+  if (!std::isfinite(params.rolling_resistance) || params.rolling_resistance < 0.0 ||
+      params.rolling_resistance > 0.1) {
+    return "parameter rolling_resistance must be in [0, 0.1], got " + std::to_string(params.rolling_resistance);
+  }
+  if (!std::isfinite(params.rolling_damping) || params.rolling_damping < 0.0) {
+    return "parameter rolling_damping must be finite and >= 0, got " + std::to_string(params.rolling_damping);
+  }
   return {};
 }
 

@@ -12,7 +12,8 @@ namespace {
 std::vector<std::pair<const char*, double Parameters::*>> Fields() {
   return {{"m", &Parameters::m},   {"l", &Parameters::l},   {"J", &Parameters::J},
           {"Jr", &Parameters::Jr}, {"Jw", &Parameters::Jw}, {"g", &Parameters::g},
-          {"incline", &Parameters::incline}};
+          {"incline", &Parameters::incline}, {"rolling_resistance", &Parameters::rolling_resistance},
+          {"rolling_damping", &Parameters::rolling_damping}};
 }
 
 void ApplySection(const YamlFile& r, Parameters* params) {
@@ -26,7 +27,7 @@ void ApplySection(const YamlFile& r, Parameters* params) {
       known = true;
       result.*member = r.Number(key);
     }
-    if (!known) r.Fail(key, "unknown key (known: m, l, J, Jr, Jw, g, incline)");
+    if (!known) r.Fail(key, "unknown key (known: m, l, J, Jr, Jw, g, incline, rolling_resistance, rolling_damping)");
   }
   const std::string invalid = ValidateParameters(result);
   if (!invalid.empty()) r.Fail("snakeboard", invalid);

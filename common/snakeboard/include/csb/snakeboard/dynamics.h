@@ -6,7 +6,8 @@
 //   front: -sin(theta + phi_f) xd + cos(theta + phi_f) yd + l cos(phi_f) thd = 0   (paper eq. 3 prints "- l")
 // The mass matrix is constant, so M qdd = Q - dV/dq + A^T lambda has no velocity-product terms; the multipliers
 // come from the differentiated constraints A qdd + Ad qd = 0, solved together with the group equations as one
-// 5x5 linear system in (xdd, ydd, thdd, lambda_b, lambda_f), through its 2x2 Schur complement. That system is
+// 5x5 linear system in (xdd, ydd, thdd, lambda_b, lambda_f), through its 2x2 Schur complement. The wheels' rolling
+// losses (Parameters::rolling_resistance, rolling_damping) enter Q as a force along each axle's rolling direction. That system is
 // regular in crab motion (phi_b = phi_f) and singular only when cos(phi_b) = cos(phi_f) = 0. See docs/snakeboard.md.
 #pragma once
 
@@ -18,6 +19,12 @@ namespace csb::snakeboard {
 
 // Both |cos(phi)| below this count as the singular configuration (|phi| within about 0.06 deg of pi/2).
 inline constexpr double kSingularCos = 1e-3;
+
+// Rolling speed [m/s] below which the rolling resistance fades, as tanh(v / kRollingSmoothingSpeed): 76 % of it at
+// 5 mm/s, 99.9 % at 2 cm/s. It keeps the equations smooth through v = 0 (a board comes to rest over about
+// v0 / (g Crr) = 0.1 s at Crr 0.005 instead of chattering about zero); the price is a creep on a slope gentler
+// than Crr, at v0 atanh(tan(alpha) / Crr) (2 mm/s on 0.002 rad at Crr 0.005) where a real board would stand.
+inline constexpr double kRollingSmoothingSpeed = 0.005;
 
 // True when both axles are (nearly) perpendicular to the board: the two constraints coincide.
 bool IsSingular(double phi_b, double phi_f);

@@ -6,6 +6,8 @@
 //     J: 0.016    # kg m^2
 //     Jr: 0.072
 //     Jw: 0.0013
+//     rolling_resistance: 0.005   # Crr (tools/identify --coast)
+//     rolling_damping: 0.002      # 1/s
 // Keys left out keep the caller's values; g and incline are accepted too. Other sections of the file are ignored.
 #pragma once
 
