@@ -30,7 +30,7 @@ install(TARGETS mission RUNTIME DESTINATION bin)
 
 # identify: the simplified snakeboard model's parameters fitted to a logged run (Ceres).
 add_library(csb_identify identify/board_trajectory.cc identify/shape_track.cc identify/window_prediction.cc
-  identify/parameter_fit.cc identify/identify_report.cc)
+  identify/parameter_fit.cc identify/identify_report.cc identify/coast_fit.cc)
 target_include_directories(csb_identify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/identify)
 target_link_libraries(csb_identify PUBLIC csb_snakeboard_yaml csb_common csb_lcmtypes lcm::lcm Ceres::ceres)
 add_executable(identify identify/main.cc)

@@ -36,6 +36,8 @@ csb_tools_test(tools.replay.filter test_replay.ReplayFilterTest NETNS)
 csb_tools_test(tools.replay.processes test_replay.ReplayProcessesTest NETNS)
 csb_tools_test(tools.replay.loss test_replay.ReplayLossCountTest)
 csb_tools_test(tools.identify test_identify)
+csb_tools_test(tools.identify.coast test_identify_coast.CoastOfASyntheticLogTest)
+csb_tools_test(tools.identify.coast_simulated test_identify_coast.CoastOfTheSimulationTest NETNS)
 csb_tools_test(tools.sweep test_sweep NETNS)
 # A single-node Slurm of its own (ports, munge socket, state in a temporary directory); each run of the sweep goes
 # into its own network namespace, so the test itself is not in one (the daemons talk over 127.0.0.1).
@@ -50,3 +52,6 @@ csb_tools_test(tools.render test_render NETNS)
 # tools/lcm_relay: the stack's mpudpm traffic republished on udpm for Java's lcm-spy.
 csb_add_gtest(tools_lcm_relay_tests SOURCES test_lcm_relay.cc LIBS csb_lcm_relay csb_lcm_util csb_common NETNS
   PREFIX tools.)
+
+# tools/identify --coast: the coast-down fit on trajectories with known losses.
+csb_add_gtest(tools_coast_fit_tests SOURCES test_coast_fit.cc LIBS csb_identify PREFIX tools.)
