@@ -12,10 +12,11 @@ namespace {
 constexpr double kCycle = 2 * M_PI;  // common period of every Table II gait
 
 SimulationSummary RunGait(const SinusoidalGait& gait, double duration, double incline = 0.0,
-                      std::vector<Sample>* samples = nullptr) {
+                      std::vector<Sample>* samples = nullptr, double rolling_resistance = 0.0) {
   SimulationConfig config;
   config.gait = gait;
   config.params.incline = incline;
+  config.params.rolling_resistance = rolling_resistance;
   config.duration = duration;
   config.output_period = 0.01;
   return Simulate(config, [&](const Sample& s) {
@@ -96,6 +97,27 @@ TEST(Simulation, DriveGaitClimbsAndDescendsAnIncline) {
   ASSERT_EQ(down.status, Status::kOk) << down.message;
   EXPECT_GT(down.displacement.x(), flat.displacement.x() + 1.0);  // gravity helps going down
   EXPECT_GT(flat.displacement.x(), up.displacement.x() + 1.0);
+}
+
+// Fig. 7 with the wheels' losses (Crr 0.005, tools/figures/make_snakeboard_figures.py): the slope's pull,
+// g sin(0.002) = 0.02 m/s^2, is less than the rolling resistance's 0.049, so a passive board only creeps
+// (v0 atanh(0.4) = 2 mm/s, the smoothing's); the drive gait at 2 rad/s no longer moves the board, at 4 rad/s it
+// climbs, less far than without the losses (measured 14.4 m and 33.0 m in 30 s).
+TEST(Simulation, WithRollingResistanceOnlyAFasterDriveGaitClimbs) {
+  SinusoidalGait drive = PresetGait(GaitPreset::kDriveLiterature);
+  for (Sinusoid& s : drive.inputs) s.frequency = 2.0;
+  SinusoidalGait faster = drive;
+  for (Sinusoid& s : faster.inputs) s.frequency = 4.0;
+  const double slope = 0.002, duration = 30.0, crr = 0.005;
+  const SimulationSummary passive = RunGait(SinusoidalGait{}, duration, slope, nullptr, crr);
+  const SimulationSummary slow = RunGait(drive, duration, slope, nullptr, crr);
+  const SimulationSummary up = RunGait(faster, duration, slope, nullptr, crr);
+  const SimulationSummary up_lossless = RunGait(faster, duration, slope);
+  ASSERT_EQ(up.status, Status::kOk) << up.message;
+  EXPECT_NEAR(passive.displacement.x(), -0.005 * std::atanh(std::tan(slope) / crr) * duration, 0.005);
+  EXPECT_LT(std::abs(slow.displacement.x()), 0.5);
+  EXPECT_GT(up.displacement.x(), 10.0);
+  EXPECT_LT(up.displacement.x(), 0.6 * up_lossless.displacement.x());
 }
 
 TEST(Simulation, TorqueInputOfTableTwoReachesTheSingularityWithAClearStatus) {

@@ -2,7 +2,7 @@
 """Figures of the simplified snakeboard from snakeboard_sim CSV output.
 
 Regenerate the paper's Fig. 4 (drive, parking, rotate gaits from rest) and Fig. 7 (drive gait uphill and downhill):
-    /usr/bin/python3 tools/figures/make_snakeboard_figures.py --sim build-snakeboard/common/snakeboard/snakeboard_sim --out figures/
+    /usr/bin/python3 tools/figures/make_snakeboard_figures.py --sim build/tools/snakeboard_sim/snakeboard_sim --out figures/
 Plot one run (used by `snakeboard_sim --plot`):
     /usr/bin/python3 tools/figures/make_snakeboard_figures.py --plot-csv run.csv --png run.png [--l 0.2]
 """
@@ -23,8 +23,10 @@ DRIVE_CYCLES_S = 6 * 2 * math.pi     # six cycles of the 1 rad/s drive gait
 PARKING_CYCLES_S = 4 * 2 * math.pi   # four common periods of the 3:2 parking gait
 ROTATE_CYCLES_S = 3 * 2 * math.pi    # three common periods of the 2:1 rotate gait
 INCLINE_RAD = 0.002                  # Fig. 7 slope; +x of the world is uphill for a positive incline
-INCLINE_GAIT = ["--gait", "drive_literature", "--w", "2,2,2"]
+INCLINE_GAIT = ["--gait", "drive_literature", "--w", "4,4,4"]  # w = 4: enough thrust to beat the wheels' losses
 INCLINE_DURATION_S = 30.0
+# The wheels' losses of the lossy runs: what tools/identify --coast finds on the simulated board (docs/snakeboard.md).
+LOSSES = ["--rolling-resistance", "0.005", "--rolling-damping", "0.0019"]
 
 
 def read_csv(path):
@@ -94,20 +96,28 @@ def make_fig7(sim, out, half_length):
     fig, axes = plt.subplots(2, 2, figsize=(12, 8))
     for col, (incline, title) in enumerate(((INCLINE_RAD, "(a) uphill"), (-INCLINE_RAD, "(b) downhill"))):
         common = ["--incline", f"{incline}", "--duration", f"{INCLINE_DURATION_S}", "--output-period", "0.02"]
-        run = run_sim(sim, os.path.join(out, f"fig7_{'up' if incline > 0 else 'down'}.csv"), INCLINE_GAIT + common)
-        passive = run_sim(sim, os.path.join(out, f"fig7_{'up' if incline > 0 else 'down'}_passive.csv"),
-                          ["--gait", "drive", "--a", "0,0,0"] + common)
+        name = "up" if incline > 0 else "down"
+        runs = {
+            "drive gait, Crr 0.005": run_sim(sim, os.path.join(out, f"fig7_{name}.csv"), INCLINE_GAIT + common + LOSSES),
+            "drive gait, lossless": run_sim(sim, os.path.join(out, f"fig7_{name}_lossless.csv"), INCLINE_GAIT + common),
+            "no gait, Crr 0.005": run_sim(sim, os.path.join(out, f"fig7_{name}_passive.csv"),
+                                          ["--gait", "drive", "--a", "0,0,0"] + common + LOSSES),
+            "no gait, lossless": run_sim(sim, os.path.join(out, f"fig7_{name}_passive_lossless.csv"),
+                                         ["--gait", "drive", "--a", "0,0,0"] + common),
+        }
         # The ground tilts about y by the incline: +x climbs when it is positive and descends when it is negative.
         slope_of_x = "uphill" if incline > 0 else "downhill"
-        plot_path(axes[0][col], run, half_length, f"{title}: incline {incline:+.3f} rad, +x {slope_of_x}")
+        plot_path(axes[0][col], runs["drive gait, Crr 0.005"], half_length,
+                  f"{title}: incline {incline:+.3f} rad, +x {slope_of_x}, Crr 0.005")
         ax = axes[1][col]
-        ax.plot(run["t"], run["x"], label="drive gait")
-        ax.plot(passive["t"], passive["x"], "--", label="no gait (rolls with gravity)")
+        for (label, run), style in zip(runs.items(), ("-", ":", "--", "-.")):
+            ax.plot(run["t"], run["x"], style, label=label)
         ax.set_xlabel("t [s]")
         ax.set_ylabel(f"x [m] (+x {slope_of_x})")
         ax.grid(True, alpha=0.3)
         ax.legend()
-    fig.suptitle("Simplified snakeboard on an incline (eq. 26), drive gait a = (0.7, -0.3, 0.3), w = 2 rad/s")
+    fig.suptitle("Simplified snakeboard on an incline (eq. 26), drive gait a = (0.7, -0.3, 0.3), w = 4 rad/s, "
+                 "with and without the wheels' losses")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig7_incline.png"), dpi=120)
 
