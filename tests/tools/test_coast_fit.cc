@@ -102,6 +102,19 @@ TEST(CoastFit, WithoutDampingTheConstantPartTakesTheWholeLoss) {
   EXPECT_EQ(r.rolling_damping, 0.0);
 }
 
+// A real log holds more than the coast: --skip and --until cut it out.
+TEST(CoastFit, SkipAndUntilCutTheCoastOutOfALongerLog) {
+  CoastOptions o;
+  o.skip_s = 3.0;
+  o.until_s = 7.0;
+  const CoastResult r = FitCoastDown(Make(Coast{}), o);
+  ASSERT_EQ(r.error, "");
+  EXPECT_NEAR(r.fit_from, 3.0, 0.002);
+  EXPECT_NEAR(r.fit_to, 7.0, 0.002);
+  EXPECT_NEAR(r.samples, 2001, 1);  // 500 Hz over 4 s
+  EXPECT_NEAR(r.rolling_resistance, 0.005, 1e-5);
+}
+
 TEST(CoastFit, WhatIsNotACoastDownIsRefusedWithTheReason) {
   Coast still;
   still.u0 = 0.05;
@@ -143,6 +156,16 @@ TEST(CoastFit, YamlHasTheLossesTheControllerLoadsAndTheFitRecord) {
   EXPECT_NEAR(params.rolling_resistance, 0.005, 1e-6);
   EXPECT_NEAR(params.rolling_damping, 0.002, 1e-5);
   EXPECT_EQ(params.l, 0.112);
+  // With an earlier fit as the base: its parameters and the losses in one section.
+  snakeboard::Parameters base;
+  base.l = 0.112, base.Jr = 0.0726;
+  const std::string merged = CoastYaml(r, CoastOptions{}, "run.lcmlog", "SIM_GROUND_TRUTH", base);
+  snakeboard::Parameters loaded;
+  ASSERT_EQ(snakeboard::ParseParametersYaml(merged, &loaded), "");
+  EXPECT_EQ(loaded.l, 0.112);
+  EXPECT_EQ(loaded.Jr, 0.0726);
+  EXPECT_EQ(loaded.rolling_resistance, r.rolling_resistance);
+  EXPECT_EQ(loaded.rolling_damping, r.rolling_damping);
 }
 
 }  // namespace

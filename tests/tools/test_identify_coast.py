@@ -91,12 +91,32 @@ class CoastOfASyntheticLogTest(unittest.TestCase):
         params, _ = read_coast_yaml(self.yaml)
         self.assertAlmostEqual(params["rolling_resistance"], 0.005, delta=1e-4)
 
+    def test_an_earlier_fit_is_carried_with_the_losses(self):
+        log = os.path.join(self.dir.name, "coast.lcmlog")
+        write_coast_log(log, crr=0.007, damping=0.004)
+        base = os.path.join(self.dir.name, "ride_fit.yaml")
+        with open(base, "w") as f:
+            f.write("snakeboard:\n  l: 0.112\n  Jr: 0.0726\nfit:\n  iterations: 4\n")
+        result = identify_coast(log, self.yaml, "--base", base)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        params, _ = read_coast_yaml(self.yaml)
+        self.assertEqual(params["l"], 0.112)
+        self.assertEqual(params["Jr"], 0.0726)
+        self.assertEqual(params["m"], 6.0)
+        self.assertAlmostEqual(params["rolling_resistance"] / 0.007, 1.0, delta=0.02)
+        with open(base, "w") as f:
+            f.write("snakeboard:\n  wheels: 4\n")
+        refused = identify_coast(log, os.path.join(self.dir.name, "other.yaml"), "--base", base)
+        self.assertEqual(refused.returncode, 2)
+        self.assertIn("snakeboard.wheels: unknown key", refused.stderr)
+
     def test_not_a_coast_down_is_refused(self):
         log = os.path.join(self.dir.name, "still.lcmlog")
         write_coast_log(log, crr=0.005, damping=0.002, u0=0.04)
         result = identify_coast(log, self.yaml)
         self.assertEqual(result.returncode, 2, result.stderr)
         self.assertIn("not a coast-down", result.stderr)
+        self.assertIn("--skip", result.stderr)
         self.assertFalse(os.path.exists(self.yaml))
 
     def test_bad_invocations_are_refused(self):

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include <csb/snakeboard/parameters_yaml.h>
 #include <csb/snakeboard/state.h>
 
 namespace csb::identify {
@@ -53,7 +54,8 @@ CoastResult FitCoastDown(const BoardTrajectory& tr, const CoastOptions& o) {
   const double u_first = AxialSpeed(tr.q[first], tr.qd[first]);
   if (!(std::abs(u_first) >= o.min_speed)) {
     r.error = "not a coast-down: the board rolls at " + Fixed(u_first, 3) + " m/s along its heading at " +
-              Fixed(tr.t[first], 2) + " s, below --min-speed " + Fixed(o.min_speed, 3) + " m/s";
+              Fixed(tr.t[first], 2) + " s, below --min-speed " + Fixed(o.min_speed, 3) +
+              " m/s (--skip gives the seconds from the log's start to the coast's)";
     return r;
   }
   r.direction = u_first > 0 ? 1.0 : -1.0;
@@ -63,7 +65,7 @@ CoastResult FitCoastDown(const BoardTrajectory& tr, const CoastOptions& o) {
   double distance = 0.0;
   for (size_t k = first; k < n_all; ++k) {
     const double speed = r.direction * AxialSpeed(tr.q[k], tr.qd[k]);
-    if (speed < o.min_speed) break;
+    if (speed < o.min_speed || tr.t[k] > o.until_s) break;
     if (!t.empty()) distance += 0.5 * (speed + u.back()) * (tr.t[k] - t.back());
     t.push_back(tr.t[k]);
     u.push_back(speed);
@@ -124,14 +126,21 @@ CoastResult FitCoastDown(const BoardTrajectory& tr, const CoastOptions& o) {
 }
 
 std::string CoastYaml(const CoastResult& r, const CoastOptions& o, const std::string& log_path,
-                      const std::string& channel) {
+                      const std::string& channel, const std::optional<snakeboard::Parameters>& base) {
   std::ostringstream out;
   out << "# Board losses fitted by tools/identify --coast to a coast-down (the rider standing, no drive gait):\n"
          "# du/dt = -(g sin(slope) + g cos(slope) rolling_resistance + rolling_damping u). Load with\n"
          "# csb::snakeboard::LoadParametersYaml: the other parameters keep the reader's values.\n";
-  out << "snakeboard:\n";
-  out << "  rolling_resistance: " << Num(r.rolling_resistance) << "\n";
-  out << "  rolling_damping: " << Num(r.rolling_damping) << "   # 1/s\n";
+  if (base) {
+    snakeboard::Parameters merged = *base;
+    merged.rolling_resistance = r.rolling_resistance;
+    merged.rolling_damping = r.rolling_damping;
+    out << snakeboard::ParametersYamlSection(merged);
+  } else {
+    out << "snakeboard:\n";
+    out << "  rolling_resistance: " << Num(r.rolling_resistance) << "\n";
+    out << "  rolling_damping: " << Num(r.rolling_damping) << "   # 1/s\n";
+  }
   out << "coast:\n";
   out << "  log: \"" << log_path << "\"\n";
   out << "  channel: " << channel << "\n";

@@ -11,16 +11,21 @@
 // the pads turned (mean |rate| of each) so that the user can see it.
 #pragma once
 
+#include <cmath>
+#include <optional>
 #include <string>
 
 #include <csb/geometry.h>
+
+#include <csb/snakeboard/parameters.h>
 
 #include "board_trajectory.h"
 
 namespace csb::identify {
 
 struct CoastOptions {
-  double skip_s = 1.0;        // s at the start left out (the rider settling on the rolling board)
+  double skip_s = 1.0;        // s from the log's start to the coast's (the rider settling on the rolling board)
+  double until_s = INFINITY;  // s from the log's start: the fit ends here at the latest
   double min_speed = 0.1;     // m/s: the fit ends where the speed first falls below this (the stop)
   double slope = 0.0;         // rad, the floor's known slope along the direction of travel, positive uphill
   double g = kGravity;        // m/s^2
@@ -49,9 +54,10 @@ CoastResult FitCoastDown(const BoardTrajectory& trajectory, const CoastOptions& 
 
 // The YAML tools/identify --coast writes: a "snakeboard:" section with the two losses
 // (csb::snakeboard::LoadParametersYaml reads it; the other parameters keep the reader's values) and a "coast:"
-// section that records the fit.
+// section that records the fit. With base (an earlier fit's parameters), the section holds every parameter of
+// base with the two losses replaced, so one file carries both fits.
 std::string CoastYaml(const CoastResult& result, const CoastOptions& options, const std::string& log_path,
-                      const std::string& channel);
+                      const std::string& channel, const std::optional<snakeboard::Parameters>& base = std::nullopt);
 
 std::string CoastSummary(const CoastResult& result);
 

@@ -4,10 +4,12 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <csb/parse_flags.h>
+#include <csb/snakeboard/parameters_yaml.h>
 
 
 #include "board_trajectory.h"
@@ -61,11 +63,28 @@ int main(int argc, char** argv) {
   app.add_option("--min-speed", coast.min_speed, "--coast: the fit ends where the speed falls below this, m/s")
       ->check(CLI::Range(0.01, 2.0));
   app.add_flag("--no-damping", no_damping, "--coast: fit the rolling resistance alone (rolling damping 0)");
+  app.add_option("--until", coast.until_s, "--coast: the fit ends here at the latest, s from the log's start")
+      ->check(CLI::PositiveNumber);
+  std::string base_path;
+  app.add_option("--base", base_path, "--coast: an earlier fit (YAML) whose parameters the output carries, with the "
+                                      "losses replaced");
   app.add_flag("--quiet", quiet, "no progress lines");
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   if (log_path.empty() == coast_path.empty()) {
     std::fprintf(stderr, "identify: give a ride's log, or --coast with a coast-down's log (one of the two)\n");
     return 2;
+  }
+  std::optional<csb::snakeboard::Parameters> base;
+  if (!base_path.empty()) {
+    if (coast_path.empty()) {
+      std::fprintf(stderr, "identify: --base goes with --coast\n");
+      return 2;
+    }
+    base.emplace();
+    if (const std::string error = csb::snakeboard::LoadParametersYaml(base_path, &*base); !error.empty()) {
+      std::fprintf(stderr, "identify: --base: %s\n", error.c_str());
+      return 2;
+    }
   }
   // Refused before the fit, not after minutes of it.
   const size_t slash = out_path.find_last_of('/');
@@ -99,7 +118,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "identify: %s: %s\n", path.c_str(), result.error.c_str());
       return 2;
     }
-    if (const int rc = Write(out_path, CoastYaml(result, coast, path, trajectory.channel)); rc != 0) return rc;
+    if (const int rc = Write(out_path, CoastYaml(result, coast, path, trajectory.channel, base)); rc != 0) return rc;
     std::printf("%swritten: %s\n", CoastSummary(result).c_str(), out_path.c_str());
     return 0;
   }
