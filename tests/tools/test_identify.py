@@ -78,6 +78,46 @@ class IdentifyRecoversParametersTest(unittest.TestCase):
         self.assertLess(after["rms_velocity"], 1.5 * noise_floor)
 
 
+@unittest.skipUnless(os.access(IDENTIFY, os.X_OK) and os.access(SIM, os.X_OK), "identify or snakeboard_sim not built")
+class IdentifyWithKnownLossesTest(unittest.TestCase):
+    """A board with rolling resistance 0.005 (0.049 m/s^2, 0.07 m/s over a 1.5 s window): told the losses
+    (--losses, a coast-down's YAML), the fit predicts the held-out part better than one that assumes none."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory()
+        columns = synthetic_board_log.simulate(os.path.join(cls.dir.name, "truth.csv"),
+                                               dict(TRUE, **{"rolling-resistance": 0.005}), 40.0, 0.002)
+        log = os.path.join(cls.dir.name, "lossy.lcmlog")
+        synthetic_board_log.write_log(log, columns, position_noise=0.001, angle_noise=0.002,
+                                      velocity_noise=VELOCITY_NOISE, rate_noise=0.01)
+        losses = os.path.join(cls.dir.name, "coast.yaml")
+        with open(losses, "w") as f:
+            f.write("snakeboard:\n  rolling_resistance: 0.005\n  rolling_damping: 0\ncoast:\n  samples: 1\n")
+        cls.fits = {}
+        for name, extra in (("told", ["--losses", losses]), ("lossless", [])):
+            yaml = os.path.join(cls.dir.name, name + ".yaml")
+            result = subprocess.run([IDENTIFY, log, "--out", yaml, "--mass", str(TRUE["m"]), "--quiet", *extra],
+                                    capture_output=True, text=True, timeout=120)
+            cls.fits[name] = (result, read_fit(yaml) if result.returncode == 0 else None)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.dir.cleanup()
+
+    def test_told_the_losses_the_fit_recovers_the_parameters_and_predicts_better(self):
+        for name, (result, _) in self.fits.items():
+            self.assertEqual(result.returncode, 0, name + ": " + result.stderr)
+        params, _, errors = self.fits["told"][1]
+        self.assertEqual(params["rolling_resistance"], 0.005)
+        self.assertAlmostEqual(params["l"] / TRUE["l"], 1.0, delta=0.01)
+        self.assertAlmostEqual(params["Jr"] / TRUE["Jr"], 1.0, delta=0.03)
+        _, _, lossless_errors = self.fits["lossless"][1]
+        self.assertLess(errors["held_out_after"]["rms_velocity"],
+                        0.8 * lossless_errors["held_out_after"]["rms_velocity"])
+        self.assertLess(errors["held_out_after"]["rms_velocity"], 1.5 * VELOCITY_NOISE * 2 ** 0.5)
+
+
 @unittest.skipUnless(os.access(IDENTIFY, os.X_OK), "identify not built")
 class IdentifyRefusesUnusableInputTest(unittest.TestCase):
     def setUp(self):

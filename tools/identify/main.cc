@@ -65,7 +65,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-damping", no_damping, "--coast: fit the rolling resistance alone (rolling damping 0)");
   app.add_option("--until", coast.until_s, "--coast: the fit ends here at the latest, s from the log's start")
       ->check(CLI::PositiveNumber);
-  std::string base_path;
+  std::string base_path, losses_path;
+  app.add_option("--losses", losses_path, "the board's rolling losses (an identify --coast YAML), held fixed in the "
+                                          "fit of the inertias");
   app.add_option("--base", base_path, "--coast: an earlier fit (YAML) whose parameters the output carries, with the "
                                       "losses replaced");
   app.add_flag("--quiet", quiet, "no progress lines");
@@ -73,6 +75,19 @@ int main(int argc, char** argv) {
   if (log_path.empty() == coast_path.empty()) {
     std::fprintf(stderr, "identify: give a ride's log, or --coast with a coast-down's log (one of the two)\n");
     return 2;
+  }
+  if (!losses_path.empty()) {
+    if (!coast_path.empty()) {
+      std::fprintf(stderr, "identify: --losses goes with a ride's log, not with --coast\n");
+      return 2;
+    }
+    csb::snakeboard::Parameters losses;
+    if (const std::string error = csb::snakeboard::LoadParametersYaml(losses_path, &losses); !error.empty()) {
+      std::fprintf(stderr, "identify: --losses: %s\n", error.c_str());
+      return 2;
+    }
+    o.rolling_resistance = losses.rolling_resistance;
+    o.rolling_damping = losses.rolling_damping;
   }
   std::optional<csb::snakeboard::Parameters> base;
   if (!base_path.empty()) {

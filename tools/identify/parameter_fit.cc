@@ -123,6 +123,8 @@ FitResult FitParameters(const BoardTrajectory& trajectory, const FitOptions& opt
   const double scale = options.mass / r.defaults.m;  // same ratios, so the same prediction as the defaults
   r.initial.m = options.mass;
   r.initial.J *= scale, r.initial.Jr *= scale, r.initial.Jw *= scale;
+  r.initial.rolling_resistance = options.rolling_resistance;
+  r.initial.rolling_damping = options.rolling_damping;
 
   r.fit_from = options.skip_s;
   r.test_to = trajectory.duration();

@@ -19,6 +19,10 @@ namespace csb::identify {
 
 struct FitOptions {
   double mass = snakeboard::Parameters{}.m;  // kg, fixed
+  // The board's rolling losses, known (identify --coast) and held fixed: the model predicts with them, so a lossy
+  // board's slowdown in each window is not put down to the inertias.
+  double rolling_resistance = 0.0;
+  double rolling_damping = 0.0;               // 1/s
   double window_s = 1.5;                     // length of each shooting window
   double holdout_fraction = 0.3;             // the last part of the log, only predicted, never fitted
   double skip_s = 0.0;                       // seconds at the start of the log left out (settling)
