@@ -73,8 +73,9 @@ ride:
                                 # stays central (1/3 was the most the feet held while the CoM followed them)
   foot_half_length: 0.08        # m, half the toe-heel distance of a foot (models/cassie.xml: 0.16 m)
   amplitude_rate: 0.2           # rad/s, slew limit on a
-  kv: 3.0                       # rad per m/s, eq. 19: a = -kv (v - v_d)
-  ki_speed: 1.0                 # rad per m, integral of the speed error: no steady-state offset
+  kv: 1.5                       # rad per m/s, eq. 19: a = -kv (v - v_d) (3 with the weaker gait: the stronger one
+                                # rode a slow speed limit cycle with it, 0.194 for 0.2 m/s)
+  ki_speed: 0.5                 # rad per m, integral of the speed error: no steady-state offset
   k_heading: 1.1                # 1/s: heading rate asked per rad of heading error (eq. 20 scheduled with speed)
   d_heading: 0.0                # heading rate asked per rad/s of heading-rate error
   steering_speed_min: 0.2       # m/s: slower than this, the steering inverts the yaw response of this speed

@@ -43,6 +43,17 @@ set_tests_properties(system.envelope.ReachesAndHoldsOneMetrePerSecondFromRest
                      system.envelope.HoldsPointThreeUpOneDegree system.envelope.HoldsPointFiveDownOneDegree
                      PROPERTIES DISABLED TRUE)
 
+# The rider's authority on the lossy board (real wheels' rolling resistance): rise, speeds held, braking, stopping,
+# slopes, a shove, twice the loss.
+csb_add_gtest(test_real_wheels SOURCES test_real_wheels.cc LIBS csb_process yaml-cpp
+  DEFINES CSB_SCENARIO="$<TARGET_FILE:scenario>" DEPENDS scenario
+  NETNS PREFIX system.wheels. FILTER_PREFIX RealWheels. PROPERTIES TIMEOUT 600
+  CASES RisesFromRestToNinetyPercentOfHalfAMetrePerSecondWithinEightSeconds HoldsPointTwoFromRest
+        HoldsHalfAMetrePerSecondFromRest HoldsPointEightFromRest HoldsOneMetrePerSecondFromRest
+        BrakesFromOneToPointThreeWithinSixSeconds StopsFromPointEightWithinSixSeconds HoldsPointThreeUpOneDegree
+        HoldsPointFiveDownOneDegree ShoveAlongTheBoardIsTakenOutWithinFiveSeconds
+        HoldsHalfAMetrePerSecondAtTwiceTheRollingResistance)
+
 # Paths in any direction, planned around obstacles (spec files of tools/scenario/specs/).
 csb_add_gtest(test_paths SOURCES test_paths.cc LIBS csb_process yaml-cpp
   DEFINES CSB_SCENARIO="$<TARGET_FILE:scenario>" CSB_SPEC_DIR="${CMAKE_SOURCE_DIR}/tools/scenario/specs"
