@@ -9,6 +9,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# Every automatic variable the code leaves unset starts as the same non-zero pattern (0xFE bytes: a NaN in a
+# double), so a read of one gives the same wrong answer every run instead of whatever the stack held. The members
+# are initialised in the code; this makes a miss reproducible (and the memcheck label finds it).
+add_compile_options(-ftrivial-auto-var-init=pattern)
 
 option(CSB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # Wall-time budgets of the tests scale with the build: sanitized code runs several times slower. Tests that hold

@@ -31,7 +31,7 @@ class BalanceTrajectory {
 
  private:
   BalanceQpInput base_;
-  ContactJacobianTranspose jacobian_drift_;
+  ContactJacobianTranspose jacobian_drift_ = ContactJacobianTranspose::Zero();
   double phase_;
 };
 

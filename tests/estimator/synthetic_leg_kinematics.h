@@ -4,6 +4,7 @@
 // deflection is the foot encoder (a stand-in with the same role).
 #pragma once
 
+#include <csb/eigen_init.h>
 #include <array>
 
 #include "csb/estimator/leg_kinematics.h"
@@ -52,8 +53,9 @@ class SyntheticLegKinematics : public LegKinematics {
   Eigen::Vector3d Point(int i, const JointVector& q) const { return base_[i] + gain_[i] * q; }
 
  private:
-  std::array<Eigen::Vector3d, kNumContactPoints> base_;
-  std::array<Eigen::Matrix<double, 3, kNumLegJoints>, kNumContactPoints> gain_;
+  std::array<Eigen::Vector3d, kNumContactPoints> base_ = csb::ZeroArray<Eigen::Vector3d, kNumContactPoints>();
+  std::array<Eigen::Matrix<double, 3, kNumLegJoints>, kNumContactPoints> gain_ =
+      csb::ZeroArray<Eigen::Matrix<double, 3, kNumLegJoints>, kNumContactPoints>();
 };
 
 }  // namespace csb::estimator::test_support

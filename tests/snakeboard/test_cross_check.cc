@@ -20,7 +20,7 @@ namespace csb::snakeboard {
 namespace {
 
 struct NullDirection {
-  Vector3 n, rate;
+  Vector3 n = Vector3::Zero(), rate = Vector3::Zero();
 };
 
 // n and its time derivative, given the heading, pad angles and their rates.

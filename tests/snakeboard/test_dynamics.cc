@@ -93,8 +93,11 @@ TEST(Dynamics, BothAxlesPerpendicularIsASingularStatus) {
   s.q << 0.0, 0.0, 0.0, 0.0, M_PI / 2, -M_PI / 2;
   Accelerations acc;
   EXPECT_EQ(TorqueAccelerations(params, s, Vector3::Zero(), &acc), Status::kSingularConfiguration);
-  EXPECT_EQ(ShapeAccelerations(params, s, ShapeSample{s.q.tail<3>(), {}, {}}, &acc),
-            Status::kSingularConfiguration);
+  // The shape held still at the singular angles: rate and acceleration zero (a `{}` for them would leave the
+  // Eigen vectors unset, as csb/eigen_init.h explains).
+  ShapeSample held;
+  held.value = s.q.tail<3>();
+  EXPECT_EQ(ShapeAccelerations(params, s, held, &acc), Status::kSingularConfiguration);
   EXPECT_EQ(ProjectOntoConstraints(params, ProjectionMode::kAllVelocities, &s), Status::kSingularConfiguration);
   // One axle perpendicular is regular.
   s.q[kPhiF] = 0.3;

@@ -13,7 +13,7 @@ namespace csb::snakeboard {
 namespace {
 
 struct Circle {
-  Vector2 centre;
+  Vector2 centre = Vector2::Zero();
   double radius;
 };
 
@@ -34,7 +34,7 @@ struct SteadyTurn {
   Circle circle;
   double slip_angle;     // measured: velocity direction relative to the board axis
   double turn_rate;      // thd
-  Vector2 position, velocity;
+  Vector2 position = Vector2::Zero(), velocity = Vector2::Zero();
   double theta;
 };
 

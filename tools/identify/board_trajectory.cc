@@ -19,7 +19,7 @@ using snakeboard::Vector6;
 
 struct RawSample {
   int64_t utime;
-  Vector6 q, qd;
+  Vector6 q = Vector6::Zero(), qd = Vector6::Zero();
 };
 
 bool Decode(const lcm::LogEvent& event, bool truth, RawSample* out) {

@@ -1,3 +1,4 @@
+#include <csb/eigen_init.h>
 #include "csb/cassie_model/cassie_model.h"
 
 #include <fstream>
@@ -181,8 +182,8 @@ class CassieModelBuilder {
   CassieModel model_;
   std::array<bool, kNumBodies> body_seen_{};
   std::array<double, kNumBodies> mass_{};
-  std::array<Eigen::Vector3d, kNumBodies> first_moment_{};
-  std::array<Eigen::Matrix3d, kNumBodies> inertia_about_origin_{};
+  std::array<Eigen::Vector3d, kNumBodies> first_moment_ = csb::ZeroArray<Eigen::Vector3d, kNumBodies>();
+  std::array<Eigen::Matrix3d, kNumBodies> inertia_about_origin_ = csb::ZeroArray<Eigen::Matrix3d, kNumBodies>();
 };
 
 CassieModel CassieModel::FromUrdfString(const std::string& urdf_xml, const std::string& source) {

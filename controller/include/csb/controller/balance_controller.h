@@ -5,6 +5,7 @@
 // Constructed once; Compute does not allocate.
 #pragma once
 
+#include <csb/eigen_init.h>
 #include <array>
 
 #include <Eigen/Core>
@@ -34,10 +35,12 @@ struct BalanceReference {
 
 struct BalanceOutput {
   std::array<double, kNumMotors> torque{};
-  Eigen::Matrix<double, 6, 1> desired_wrench, solved_wrench;
-  std::array<Eigen::Vector3d, kNumContactPoints> contact_force{};
+  Eigen::Matrix<double, 6, 1> desired_wrench = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> solved_wrench = Eigen::Matrix<double, 6, 1>::Zero();
+  std::array<Eigen::Vector3d, kNumContactPoints> contact_force = csb::ZeroArray<Eigen::Vector3d, kNumContactPoints>();
   std::array<double, kNumContactPoints> friction_ratio{}, normal_force{};
-  Eigen::Vector3d com, com_desired;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_desired = Eigen::Vector3d::Zero();
   int qp_iterations = 0;
   // kSolved; kIterationLimit: the solver's fallback solution is used; any other: the previous torques are reused.
   qp::QpStatus qp_status = qp::QpStatus::kSolved;
@@ -65,16 +68,17 @@ class BalanceController {
 
   const ControllerConfig config_;
   const cassie_model::CassieModel& model_;
-  Eigen::Vector3d pelvis_rate_gain_;
+  Eigen::Vector3d pelvis_rate_gain_ = Eigen::Vector3d::Zero();
   cassie_model::CassieKinematics kin_;
   cassie_model::CassieDynamics dyn_;
   qp::BalanceQpBuilder builder_;
   qp::BalanceQpInput qp_input_;
   qp::BalanceQp qp_;
   qp::ActiveSetQp solver_;
-  Eigen::Matrix<double, qp::kNumBalanceVariables, 1> x_;
-  qp::FullContactJacobianTranspose jc_t_;           // with the tarsus folded into knee and shin (achilles rod)
-  Eigen::Matrix<double, kNumReducedDofs, 1> bias_;  // likewise
+  qp::BalanceQp::VariableVector x_ = qp::BalanceQp::VariableVector::Zero();
+  // With the tarsus folded into knee and shin (achilles rod).
+  qp::FullContactJacobianTranspose jc_t_ = qp::FullContactJacobianTranspose::Zero();
+  Eigen::Matrix<double, kNumReducedDofs, 1> bias_ = Eigen::Matrix<double, kNumReducedDofs, 1>::Zero();  // likewise
   std::array<double, kNumMotors> last_torque_{};
 };
 

@@ -6,8 +6,10 @@
 namespace csb::controller {
 
 struct BalanceState {
-  cassie_model::ConfigVector q;    // pelvis position (3), orientation w, x, y, z (4), the 14 leg joints
-  cassie_model::VelocityVector v;  // pelvis velocity (3, world), angular velocity (3, pelvis frame), the leg joints
+  // Pelvis position (3), orientation w, x, y, z (4), the 14 leg joints.
+  cassie_model::ConfigVector q = cassie_model::ConfigVector::Zero();
+  // Pelvis velocity (3, world), angular velocity (3, pelvis frame), the leg joints.
+  cassie_model::VelocityVector v = cassie_model::VelocityVector::Zero();
   double psi = 0.0;                // measured rotor angle: pelvis yaw relative to the board
   double psi_rate = 0.0;
 };

@@ -14,10 +14,10 @@
 namespace csb::controller {
 
 struct BalanceGains {
-  Eigen::Vector3d kp_com;     // N/m, CoM position error (x, y, z world)
-  Eigen::Vector3d kd_com;     // N s/m
-  Eigen::Vector3d kr;         // N m/rad, pelvis orientation error (pelvis frame)
-  Eigen::Vector3d dr;         // N m s/rad
+  Eigen::Vector3d kp_com = Eigen::Vector3d::Zero();     // N/m, CoM position error (x, y, z world)
+  Eigen::Vector3d kd_com = Eigen::Vector3d::Zero();     // N s/m
+  Eigen::Vector3d kr = Eigen::Vector3d::Zero();         // N m/rad, pelvis orientation error (pelvis frame)
+  Eigen::Vector3d dr = Eigen::Vector3d::Zero();         // N m s/rad
   double kp_hip_yaw;          // N m/rad, eq. 16
   double kd_hip_yaw;          // N m s/rad
   std::array<double, kMotorsPerLeg> joint_damping;  // N m s/rad per motor of a leg, added to the QP torques
@@ -34,7 +34,8 @@ struct BalanceWeights {
 
 struct BalanceTarget {
   double com_height;              // m, CoM above the mean of the four contact points
-  Eigen::Vector2d com_offset;     // m, CoM offset from the feet centre in the board frame (x along the board)
+  // M, CoM offset from the feet centre in the board frame (x along the board).
+  Eigen::Vector2d com_offset = Eigen::Vector2d::Zero();
 };
 
 struct ContactSettings {

@@ -2,6 +2,7 @@
 // synthetic kinematics. The production implementation wraps csb_cassie_model (cassie_leg_kinematics.h).
 #pragma once
 
+#include <csb/eigen_init.h>
 #include <Eigen/Core>
 #include <array>
 
@@ -19,8 +20,9 @@ struct LegJointState {
 // The four foot contact points (kContactPoint* order) in the pelvis frame and their Jacobians with respect to the
 // 14 leg joints: d(position)/dt = jacobian * joint velocity (pelvis fixed).
 struct ContactKinematics {
-  std::array<Eigen::Vector3d, kNumContactPoints> position;
-  std::array<Eigen::Matrix<double, 3, kNumLegJoints>, kNumContactPoints> jacobian;
+  std::array<Eigen::Vector3d, kNumContactPoints> position = csb::ZeroArray<Eigen::Vector3d, kNumContactPoints>();
+  std::array<Eigen::Matrix<double, 3, kNumLegJoints>, kNumContactPoints> jacobian =
+      csb::ZeroArray<Eigen::Matrix<double, 3, kNumLegJoints>, kNumContactPoints>();
 };
 
 class LegKinematics {

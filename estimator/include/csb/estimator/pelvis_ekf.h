@@ -20,6 +20,7 @@
 // samples with every velocity measurement rejected the gate opens for one sample, so a filter that drifted away recovers.
 #pragma once
 
+#include <csb/eigen_init.h>
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -32,8 +33,9 @@ namespace csb::estimator {
 // Motion of the two pads (back, front) in the world, as the board estimator sees it.
 struct PadMotion {
   double board_heading = 0.0;
-  std::array<Eigen::Vector3d, 2> hinge_position{};  // at contact-point height, world
-  std::array<Eigen::Vector3d, 2> hinge_velocity{};  // world
+  // At contact-point height, world.
+  std::array<Eigen::Vector3d, 2> hinge_position = csb::ZeroArray<Eigen::Vector3d, 2>();
+  std::array<Eigen::Vector3d, 2> hinge_velocity = csb::ZeroArray<Eigen::Vector3d, 2>();  // world
   std::array<double, 2> yaw_rate{};                 // board yaw rate + pad angle rate
   std::array<double, 2> pad_heading{};              // board heading + pad angle, rad
 };
@@ -81,7 +83,7 @@ class PelvisEkf {
   void Inject(const ErrorVector& dx);
 
   PelvisFilterNoise noise_;
-  Eigen::Vector3d imu_position_;
+  Eigen::Vector3d imu_position_ = Eigen::Vector3d::Zero();
   bool initialised_ = false;
   Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();   // IMU site, world

@@ -6,6 +6,7 @@
 // damping/springs are not part of this rigid-body model; the controller adds them where it needs them.
 #pragma once
 
+#include <csb/eigen_init.h>
 #include <array>
 
 #include "csb/cassie_model/cassie_kinematics.h"
@@ -18,10 +19,10 @@ struct CassieDynamics {
   VelocityVector bias = VelocityVector::Zero();
 
   // Workspace: per-body spatial inertia (world frame, about the world origin), composite inertia, RNEA terms.
-  std::array<Matrix6d, kNumBodies> spatial_inertia{};
-  std::array<Matrix6d, kNumBodies> composite_inertia{};
-  std::array<Vector6d, kNumBodies> spatial_acceleration{};
-  std::array<Vector6d, kNumBodies> spatial_force{};
+  std::array<Matrix6d, kNumBodies> spatial_inertia = csb::ZeroArray<Matrix6d, kNumBodies>();
+  std::array<Matrix6d, kNumBodies> composite_inertia = csb::ZeroArray<Matrix6d, kNumBodies>();
+  std::array<Vector6d, kNumBodies> spatial_acceleration = csb::ZeroArray<Vector6d, kNumBodies>();
+  std::array<Vector6d, kNumBodies> spatial_force = csb::ZeroArray<Vector6d, kNumBodies>();
 };
 
 // Fills dyn->mass_matrix. Allocation-free.

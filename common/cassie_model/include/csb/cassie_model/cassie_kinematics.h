@@ -9,6 +9,7 @@
 // the linear part is the velocity of the body-fixed point currently at the world origin.
 #pragma once
 
+#include <csb/eigen_init.h>
 #include <array>
 
 #include "csb/cassie_model/cassie_model.h"
@@ -22,14 +23,15 @@ struct CassieKinematics {
   VelocityVector v = VelocityVector::Zero();
 
   // Moving bodies (0 pelvis, CassieModel::JointBody(j)): pose in the world, world joint axis, spatial velocity.
-  std::array<Eigen::Matrix3d, kNumBodies> body_rotation{};
-  std::array<Eigen::Vector3d, kNumBodies> body_position{};
-  std::array<Eigen::Vector3d, kNumBodies> joint_axis_world{};  // unused for the pelvis
-  std::array<Vector6d, kNumBodies> body_spatial_velocity{};
+  std::array<Eigen::Matrix3d, kNumBodies> body_rotation = csb::IdentityArray<Eigen::Matrix3d, kNumBodies>();
+  std::array<Eigen::Vector3d, kNumBodies> body_position = csb::ZeroArray<Eigen::Vector3d, kNumBodies>();
+  // Unused for the pelvis.
+  std::array<Eigen::Vector3d, kNumBodies> joint_axis_world = csb::ZeroArray<Eigen::Vector3d, kNumBodies>();
+  std::array<Vector6d, kNumBodies> body_spatial_velocity = csb::ZeroArray<Vector6d, kNumBodies>();
 
   // Every URDF link (index as CassieModel::link), pose in the world.
-  std::array<Eigen::Matrix3d, kMaxLinks> link_rotation{};
-  std::array<Eigen::Vector3d, kMaxLinks> link_position{};
+  std::array<Eigen::Matrix3d, kMaxLinks> link_rotation = csb::IdentityArray<Eigen::Matrix3d, kMaxLinks>();
+  std::array<Eigen::Vector3d, kMaxLinks> link_position = csb::ZeroArray<Eigen::Vector3d, kMaxLinks>();
 
   // Pelvis.
   Eigen::Quaterniond pelvis_orientation = Eigen::Quaterniond::Identity();  // pelvis -> world
@@ -43,13 +45,15 @@ struct CassieKinematics {
   PointJacobian com_jacobian = PointJacobian::Zero();
 
   // The four foot contact points (csb::ContactPoint order), world frame; velocity = jacobian * v.
-  std::array<Eigen::Vector3d, kNumContactPoints> contact_position{};
-  std::array<Eigen::Vector3d, kNumContactPoints> contact_velocity{};
-  std::array<PointJacobian, kNumContactPoints> contact_jacobian{};
+  std::array<Eigen::Vector3d, kNumContactPoints> contact_position =
+      csb::ZeroArray<Eigen::Vector3d, kNumContactPoints>();
+  std::array<Eigen::Vector3d, kNumContactPoints> contact_velocity =
+      csb::ZeroArray<Eigen::Vector3d, kNumContactPoints>();
+  std::array<PointJacobian, kNumContactPoints> contact_jacobian = csb::ZeroArray<PointJacobian, kNumContactPoints>();
 
   // Workspace for the centre of mass: subtree mass and first moment (sum m c, world) per body.
   std::array<double, kNumBodies> subtree_mass{};
-  std::array<Eigen::Vector3d, kNumBodies> subtree_first_moment{};
+  std::array<Eigen::Vector3d, kNumBodies> subtree_first_moment = csb::ZeroArray<Eigen::Vector3d, kNumBodies>();
 };
 
 // Fills everything in `kin` from q and v. The quaternion q[3:7] is normalised first (a zero quaternion is taken as

@@ -18,7 +18,7 @@ struct StepInfo {
 
 // Inputs at the three RK4 sample times t, t + dt/2, t + dt.
 struct TorqueSamples {
-  Vector3 start, mid, end;
+  Vector3 start = Vector3::Zero(), mid = Vector3::Zero(), end = Vector3::Zero();
 };
 struct ShapeSamples {
   ShapeSample start, mid, end;

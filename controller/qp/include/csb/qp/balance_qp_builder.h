@@ -7,6 +7,7 @@
 // General rows: the normal force of each contact, sum_j rho_ij, between normal_force_min and normal_force_max.
 #pragma once
 
+#include <csb/eigen_init.h>
 #include <Eigen/Core>
 #include <array>
 
@@ -28,31 +29,34 @@ using FullContactJacobianTranspose = Eigen::Matrix<double, kNumReducedDofs, kNum
 
 // Cost weights; they are configuration, checked once by the BalanceQpBuilder constructor.
 struct BalanceQpWeights {
-  Vector6 wrench;             // W_F: diagonal on the CoM wrench error, force rows (1/N^2) then torque rows
-  double hip_yaw_torque;      // W_tau on the two hip-yaw torque errors (1/(N m)^2)
-  MotorVector quasi_static;   // W_delta: diagonal on tau + Jc^T f, motor order (1/(N m)^2)
-  double force_norm;          // on |f|^2 over all contacts: spreads the load (1/N^2)
-  double edge_regularisation;   // on |rho|^2, > 0: makes the QP strictly convex (rho has 4 more entries than f)
-  double torque_regularisation; // on |tau|^2, >= 0
+  Vector6 wrench = Vector6::Zero();  // W_F: diagonal on the CoM wrench error, force rows (1/N^2) then torque rows
+  double hip_yaw_torque = 0.0;       // W_tau on the two hip-yaw torque errors (1/(N m)^2)
+  MotorVector quasi_static = MotorVector::Zero();  // W_delta: diagonal on tau + Jc^T f, motor order (1/(N m)^2)
+  double force_norm = 0.0;             // on |f|^2 over all contacts: spreads the load (1/N^2)
+  double edge_regularisation = 0.0;    // on |rho|^2, > 0: makes the QP strictly convex (rho has 4 more entries than f)
+  double torque_regularisation = 0.0;  // on |tau|^2, >= 0
 };
 
 // The physics of one tick. All forces are the ground's forces on the robot, world frame.
 struct BalanceQpInput {
-  Eigen::Matrix<double, 6, kNumContactForces> grasp_map;  // G: contact forces -> wrench about the CoM
-  Vector6 desired_wrench;                                 // F_com of eq. 14: force (N) then torque (N m)
-  ContactJacobianTranspose contact_jacobian_transpose;    // Jc^T, the 10 actuated rows in motor order
-  Eigen::Vector2d desired_hip_yaw_torque;                 // eq. 16: left, right hip yaw (N m)
+  using WrenchMap = Eigen::Matrix<double, 6, kNumContactForces>;
+  WrenchMap grasp_map = WrenchMap::Zero();   // G: contact forces -> wrench about the CoM
+  Vector6 desired_wrench = Vector6::Zero();     // F_com of eq. 14: force (N) then torque (N m)
+  // Jc^T, the 10 actuated rows in motor order.
+  ContactJacobianTranspose contact_jacobian_transpose = ContactJacobianTranspose::Zero();
+  Eigen::Vector2d desired_hip_yaw_torque = Eigen::Vector2d::Zero();  // eq. 16: left, right hip yaw (N m)
   // h in the consistency term |tau + Jc^T f - h|^2: the motor torques that hold the legs themselves (gravity
   // and bias forces of the leg dofs, motor order, N m); 0 gives the paper's |tau + Jc^T f|^2.
-  MotorVector quasi_static_offset;
-  MotorVector torque_limit;                               // |tau_k| <= torque_limit_k (N m)
-  std::array<double, kNumContactPoints> friction_coefficient;  // mu per contact point
+  MotorVector quasi_static_offset = MotorVector::Zero();
+  MotorVector torque_limit = MotorVector::Zero();                // |tau_k| <= torque_limit_k (N m)
+  std::array<double, kNumContactPoints> friction_coefficient{};  // mu per contact point
   // Rotation from the contact frame (z along the contact normal) to the world frame, per contact point.
-  std::array<Eigen::Matrix3d, kNumContactPoints> contact_rotation;
+  std::array<Eigen::Matrix3d, kNumContactPoints> contact_rotation =
+      csb::IdentityArray<Eigen::Matrix3d, kNumContactPoints>();
   // A contact that is not in contact carries no force: its edge weights are bounded to 0.
-  std::array<bool, kNumContactPoints> in_contact;
-  std::array<double, kNumContactPoints> normal_force_min;  // N, >= 0 keeps the contact loaded
-  std::array<double, kNumContactPoints> normal_force_max;  // N, +inf when unbounded
+  std::array<bool, kNumContactPoints> in_contact{};
+  std::array<double, kNumContactPoints> normal_force_min{};  // N, >= 0 keeps the contact loaded
+  std::array<double, kNumContactPoints> normal_force_max{};  // N, +inf when unbounded
 
   // Flat contacts (identity rotations), all in contact, motor limits of csb/cassie_joints.h, mu = 0.8,
   // normal force in [0, inf), no quasi-static offset; the caller fills grasp_map, desired_wrench, the Jacobian and the hip torques.
@@ -61,17 +65,22 @@ struct BalanceQpInput {
 
 // The QP in ActiveSetQp form: min 1/2 x^T H x + g^T x, lower <= x <= upper, row_lower <= A x <= row_upper.
 struct BalanceQp {
-  Eigen::Matrix<double, kNumBalanceVariables, kNumBalanceVariables> hessian;
-  Eigen::Matrix<double, kNumBalanceVariables, 1> gradient;
-  Eigen::Matrix<double, kNumBalanceGeneralRows, kNumBalanceVariables> rows;
-  Eigen::Matrix<double, kNumBalanceGeneralRows, 1> row_lower;
-  Eigen::Matrix<double, kNumBalanceGeneralRows, 1> row_upper;
-  Eigen::Matrix<double, kNumBalanceVariables, 1> lower;
-  Eigen::Matrix<double, kNumBalanceVariables, 1> upper;
+  using Hessian = Eigen::Matrix<double, kNumBalanceVariables, kNumBalanceVariables>;
+  using VariableVector = Eigen::Matrix<double, kNumBalanceVariables, 1>;
+  using RowMatrix = Eigen::Matrix<double, kNumBalanceGeneralRows, kNumBalanceVariables>;
+  using RowVector = Eigen::Matrix<double, kNumBalanceGeneralRows, 1>;
+  using EdgeMatrix = Eigen::Matrix<double, kNumContactForces, kNumEdgeWeights>;
+  Hessian hessian = Hessian::Zero();
+  VariableVector gradient = VariableVector::Zero();
+  RowMatrix rows = RowMatrix::Zero();
+  RowVector row_lower = RowVector::Zero();
+  RowVector row_upper = RowVector::Zero();
+  VariableVector lower = VariableVector::Zero();
+  VariableVector upper = VariableVector::Zero();
   // Constant dropped from the cost: cost = 1/2 x^T H x + g^T x + constant is the weighted residual of eq. 15.
-  double constant;
+  double constant = 0.0;
   // Edge directions, column 4 i + j is v_ij (world frame): f = edges * rho.
-  Eigen::Matrix<double, kNumContactForces, kNumEdgeWeights> edges;
+  EdgeMatrix edges = EdgeMatrix::Zero();
 };
 
 class BalanceQpBuilder {
