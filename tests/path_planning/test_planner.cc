@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <csb/geometry.h>
 #include <csb/path_planning/corner_rounding.h>
 #include <csb/path_planning/planner.h>
 

@@ -1,5 +1,7 @@
 #include "csb/path_planning/corner_rounding.h"
 
+#include <csb/geometry.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,7 @@
 #include "csb/path_planning/path.h"
 
+#include <csb/geometry.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,8 +19,6 @@ double CurvatureThrough(double ax, double ay, double bx, double by, double cx, d
 }
 
 }  // namespace
-
-double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 Path::Path(int capacity) {
   for (auto* v : {&x_, &y_, &s_, &heading_, &kappa_}) v->reserve(static_cast<size_t>(capacity) + 1);

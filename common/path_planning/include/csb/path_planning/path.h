@@ -62,7 +62,4 @@ class Path {
   bool closed_ = false;
 };
 
-// World yaw a wrapped into (-pi, pi].
-double WrapAngle(double a);
-
 }  // namespace csb::path_planning
