@@ -15,6 +15,23 @@
 # LABELS, RUN_SERIAL, ...). More cases of the same executable: csb_add_gtest_cases().
 include(GoogleTest)
 
+# Every ctest case has a TIMEOUT, so that a hang fails in its own name instead of holding the suite: cases
+# registered here without one get CSB_UNIT_TEST_TIMEOUT (unit tests run in well under a second, the slowest in
+# about 5 s on a loaded 2-core machine); integration cases give their own, a few times their measured length.
+# The ctest case meta.EveryCaseHasATimeout (tests/check_test_timeouts.py) fails when one has none.
+set(CSB_UNIT_TEST_TIMEOUT 30)
+
+# Appends TIMEOUT <CSB_UNIT_TEST_TIMEOUT * CSB_TEST_TIME_SCALE> to the property list `var` unless it has one.
+function(csb_default_timeout var)
+  set(properties ${${var}})
+  list(FIND properties TIMEOUT has_timeout)
+  if(has_timeout EQUAL -1)
+    math(EXPR timeout "${CSB_UNIT_TEST_TIMEOUT} * ${CSB_TEST_TIME_SCALE}")
+    list(APPEND properties TIMEOUT ${timeout})
+  endif()
+  set(${var} ${properties} PARENT_SCOPE)
+endfunction()
+
 # Runs a command in a private network namespace with multicast on loopback. Usage: COMMAND ${CSB_NETNS} <cmd>...
 set(CSB_NETNS ${PROJECT_SOURCE_DIR}/tests/run_in_netns.sh CACHE INTERNAL "private network namespace runner")
 
@@ -54,10 +71,9 @@ function(csb_add_gtest target)
     # The discovery runs the executable too: it lists its tests inside a namespace like the one it runs in.
     set_target_properties(${target} PROPERTIES CROSSCOMPILING_EMULATOR ${CSB_NETNS})
   endif()
-  set(properties)
-  if(arg_PROPERTIES)
-    set(properties PROPERTIES ${arg_PROPERTIES})
-  endif()
+  set(case_properties ${arg_PROPERTIES})
+  csb_default_timeout(case_properties)
+  set(properties PROPERTIES ${case_properties})
   gtest_discover_tests(${target} TEST_PREFIX "${arg_PREFIX}" DISCOVERY_TIMEOUT 30 ${properties})
 endfunction()
 
@@ -85,7 +101,7 @@ function(csb_add_gtest_cases target)
     add_test(NAME ${arg_PREFIX}${case} COMMAND ${command} --gtest_filter=${arg_FILTER_PREFIX}${case})
     list(APPEND names ${arg_PREFIX}${case})
   endforeach()
-  if(arg_PROPERTIES)
-    set_tests_properties(${names} PROPERTIES ${arg_PROPERTIES})
-  endif()
+  set(case_properties ${arg_PROPERTIES})
+  csb_default_timeout(case_properties)
+  set_tests_properties(${names} PROPERTIES ${case_properties})
 endfunction()
