@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/parse_flags.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
   const int8_t initial = mode == "stand"  ? csb::operator_command_t::MODE_STAND
                          : mode == "ride" ? csb::operator_command_t::MODE_RIDE
                                           : csb::operator_command_t::MODE_DAMPING;
-  lcm::LCM lcm(url);
+  csb::Lcm lcm(url);
   csb::RequireGood(lcm, url);
   try {
     csb::controller::ControllerNode node(&lcm, config, initial, state_prefix, timing);

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/parse_flags.h>
 #include <csb/cassie_model/cassie_model.h>
 #include <csb/channels.h>
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
   }
 
   volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
-  lcm::LCM lcm(url);
+  csb::Lcm lcm(url);
   csb::RequireGood(lcm, url);
 
   if (from_truth) {

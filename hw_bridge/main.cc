@@ -16,6 +16,8 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <csb/parse_flags.h>
 #include "csb/channels.h"
 #include "csb/exit_codes.h"
@@ -97,7 +99,7 @@ int main(int argc, char** argv) {
     }
     can.emplace(fd);
   }
-  lcm::LCM lcm(lcm_url);
+  csb::Lcm lcm(lcm_url);
   if (!lcm.good()) {
     std::cerr << "hw_bridge: cannot open LCM at '" << lcm_url << "'\n";
     return csb::kExitTransport;

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/parse_flags.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
@@ -147,7 +148,7 @@ int main(int argc, char** argv) {
     }
     options.viewer_snapshot = live_viewer->snapshot();
   }
-  lcm::LCM lcm(url);
+  csb::Lcm lcm(url);
   csb::RequireGood(lcm, url);
   csb::SimLoop loop(&lcm, std::move(sim), options);
   volatile std::sig_atomic_t* stop = csb::InstallStopSignals();

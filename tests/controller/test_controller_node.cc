@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/checked_subscription.h>
 #include <csb/lcm_util/lcm_handle.h>
@@ -67,7 +68,7 @@ class ControllerNodeTest : public ::testing::Test {
     ASSERT_EQ(probe_.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size())), 0);
   }
 
-  lcm::LCM lcm_, probe_;
+  csb::Lcm lcm_, probe_;
   CheckedSubscription<process_status_t> status_sub_;
   process_status_t status_{};
   const ControllerConfig config_ = LoadControllerConfig(CSB_CONTROLLER_CONFIG);
@@ -160,7 +161,7 @@ TEST_F(ControllerNodeTest, MalformedStaleAndReorderedOperatorCommandsAreCounted)
 // The commands a fresh controller (standing) sends for samples 1..n published with each board state before
 // (board_first) or after its robot state.
 std::vector<motor_command_t> CommandsFor(const ControllerConfig& config, int n, bool board_first) {
-  lcm::LCM lcm(channel::kDefaultLcmUrl), probe(channel::kDefaultLcmUrl);
+  csb::Lcm lcm(channel::kDefaultLcmUrl), probe(channel::kDefaultLcmUrl);
   EXPECT_TRUE(lcm.good() && probe.good());
   std::vector<motor_command_t> commands;
   CheckedSubscription<motor_command_t> sub(&probe, channel::kMotorCommand,

@@ -12,6 +12,7 @@
 #include <map>
 #include <string>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/board_state_t.hpp>
 #include <csb/cassie_joints.h>
 #include <csb/channels.h>
@@ -170,7 +171,7 @@ TEST(EstimatorProcess, EstimatesTrackGroundTruthWhileTheControllerBalances) {
   process::ChildProcess controller({CSB_CONTROLLER_BIN, "--lcm-url", kUrl, "--mode", "stand"},
                                    "estimator_process_controller.log");
   ASSERT_TRUE(controller.started());
-  lcm::LCM lcm(kUrl);
+  csb::Lcm lcm(kUrl);
   ASSERT_TRUE(lcm.good());
   Observer observer(&lcm);
   HandleAvailable(&lcm, 300);  // let the estimator and the controller subscribe before the first sample

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/checked_subscription.h>
 #include <csb/lcm_util/lcm_handle.h>
@@ -31,7 +32,7 @@ ground_truth_t Truth(int64_t utime) {
 
 // Finding 3 of docs/reliability.md: nq near 2^31 made decode() allocate gigabytes and end the process.
 TEST(TruthRelayLoop, TruthWithImpossibleCountsIsCountedAndTheNextOneRelayed) {
-  lcm::LCM relay_lcm(channel::kDefaultLcmUrl), probe(channel::kDefaultLcmUrl);
+  csb::Lcm relay_lcm(channel::kDefaultLcmUrl), probe(channel::kDefaultLcmUrl);
   ASSERT_TRUE(relay_lcm.good() && probe.good());
   process_status_t status{};
   int robot_states = 0;

@@ -8,6 +8,8 @@
 #include <benchmark/benchmark.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -89,7 +91,7 @@ class BridgeThread {
   }
 
  private:
-  lcm::LCM lcm_;
+  csb::Lcm lcm_;
   bool ok_ = false;
   std::unique_ptr<HwBridge> bridge_;
   volatile std::sig_atomic_t stop_ = 0;
@@ -122,7 +124,7 @@ void DrainPeer(testing::RobotPeer* peer) {
 void BM_DatagramToLcm(benchmark::State& state) {
   testing::RobotPeer peer;
   BridgeThread bridge;
-  lcm::LCM lcm(csb::channel::kDefaultLcmUrl);
+  csb::Lcm lcm(csb::channel::kDefaultLcmUrl);
   if (!peer.ok() || !bridge.ok() || !lcm.good()) {
     state.SkipWithError(kNeedsNamespace);
     return;
@@ -148,7 +150,7 @@ BENCHMARK(BM_DatagramToLcm)->Iterations(3000)->UseRealTime();
 void BM_LcmCommandToDatagram(benchmark::State& state) {
   testing::RobotPeer peer;
   BridgeThread bridge;
-  lcm::LCM lcm(csb::channel::kDefaultLcmUrl);
+  csb::Lcm lcm(csb::channel::kDefaultLcmUrl);
   if (!peer.ok() || !bridge.ok() || !lcm.good()) {
     state.SkipWithError(kNeedsNamespace);
     return;
@@ -192,7 +194,7 @@ BENCHMARK(BM_LcmCommandToDatagram)->Iterations(3000)->UseRealTime();
 void BM_SampleToCommandAnswer(benchmark::State& state) {
   testing::RobotPeer peer;
   BridgeThread bridge;
-  lcm::LCM lcm(csb::channel::kDefaultLcmUrl);
+  csb::Lcm lcm(csb::channel::kDefaultLcmUrl);
   if (!peer.ok() || !bridge.ok() || !lcm.good()) {
     state.SkipWithError(kNeedsNamespace);
     return;

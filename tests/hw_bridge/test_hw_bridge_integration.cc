@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -135,7 +137,7 @@ class HwBridgeProcess : public ::testing::Test {
   static constexpr int64_t kTickNs = 500000;  // the robot's 2 kHz
   int64_t tick_ns_ = -1;
   RobotPeer peer_;
-  lcm::LCM lcm_{csb::channel::kDefaultLcmUrl};
+  csb::Lcm lcm_{csb::channel::kDefaultLcmUrl};
   Controller controller_{&lcm_};
   pid_t pid_ = -1;
 };

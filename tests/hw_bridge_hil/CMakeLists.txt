@@ -11,7 +11,7 @@ find_program(CSB_CHRT_BINARY chrt REQUIRED)
 # Not under CSB_NETNS: the test makes its own two namespaces. The stand case takes about 30 s of wall time (20 s of
 # standing); the ride about 46 s (start-up, 30 s of riding, 9 s of standing, braked to rest, after the radio's switch).
 csb_add_gtest(test_two_host_hil SOURCES test_two_host_hil.cc hil_network.cc status_listener.cc trace_csv.cc
-  LIBS csb_process csb_common csb_lcmtypes lcm::lcm yaml-cpp
+  LIBS csb_process csb_common csb_lcmtypes csb_lcm_util lcm::lcm yaml-cpp
   DEFINES ROBOT_EMULATOR="$<TARGET_FILE:robot_emulator>" HW_BRIDGE="$<TARGET_FILE:hw_bridge>"
           ESTIMATOR="$<TARGET_FILE:estimator>" CONTROLLER="$<TARGET_FILE:controller>"
           OPERATOR="$<TARGET_FILE:operator>"

@@ -8,6 +8,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 namespace csb::hil {
 
 StatusListener::StatusListener(const std::string& netns, const std::string& lcm_url, const std::string& channel)
@@ -27,7 +29,7 @@ void StatusListener::Listen(const std::string& netns, const std::string& lcm_url
     return;
   }
   close(fd);
-  lcm::LCM lcm(lcm_url);
+  csb::Lcm lcm(lcm_url);
   if (!lcm.good()) {
     std::lock_guard<std::mutex> lock(mutex_);
     error_ = "cannot open LCM " + lcm_url + " in " + netns;

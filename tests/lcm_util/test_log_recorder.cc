@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/lcm_util/log_recorder.h>
@@ -33,7 +34,7 @@ std::map<std::string, std::vector<std::string>> ReadLog(const std::string& path)
 
 TEST(LogRecorder, RecordsEveryMessageOfTheStackFromTheFirstOnAndOtherChannelsOnce) {
   const std::string path = ::testing::TempDir() + "log_recorder_" + std::to_string(getpid()) + ".lcmlog";
-  lcm::LCM recorder_lcm(channel::kDefaultLcmUrl), publisher(channel::kDefaultLcmUrl);
+  csb::Lcm recorder_lcm(channel::kDefaultLcmUrl), publisher(channel::kDefaultLcmUrl);
   ASSERT_TRUE(recorder_lcm.good() && publisher.good());
   std::string error;
   std::unique_ptr<LogRecorder> recorder = LogRecorder::Open(&recorder_lcm, path, StackChannels(), ".*", &error);
@@ -72,7 +73,7 @@ TEST(LogRecorder, RecordsEveryMessageOfTheStackFromTheFirstOnAndOtherChannelsOnc
 }
 
 TEST(LogRecorder, AnUnwritablePathIsAnError) {
-  lcm::LCM lcm(channel::kDefaultLcmUrl);
+  csb::Lcm lcm(channel::kDefaultLcmUrl);
   std::string error;
   EXPECT_FALSE(LogRecorder::Open(&lcm, "/nonexistent/dir/run.lcmlog", StackChannels(), ".*", &error));
   EXPECT_NE(error.find("/nonexistent/dir/run.lcmlog"), std::string::npos) << error;

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -60,7 +62,7 @@ class StackObserver {
 
  private:
   void Listen() {
-    lcm::LCM lcm(csb::channel::kDefaultLcmUrl);
+    csb::Lcm lcm(csb::channel::kDefaultLcmUrl);
     lcm.subscribe(csb::channel::kGroundTruth, &StackObserver::OnTruth, this);
     lcm.subscribe(csb::channel::kMotorCommand, &StackObserver::OnMotorCommand, this);
     lcm.subscribe(csb::channel::kOperatorCommand, &StackObserver::OnOperatorCommand, this);

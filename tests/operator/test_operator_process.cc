@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -57,7 +59,7 @@ class OperatorProcess : public ::testing::Test {
     }
   }
 
-  lcm::LCM lcm_{csb::channel::kDefaultLcmUrl};
+  csb::Lcm lcm_{csb::channel::kDefaultLcmUrl};
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   csb::robot_output_t output_{};
   operator_command_t last_{};

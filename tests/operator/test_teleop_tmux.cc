@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -54,7 +56,7 @@ class TeleopInTmux : public ::testing::Test {
   // The stack's side (board state, heartbeats) at 100 Hz from a thread of its own, so that the slow tmux calls of
   // a loaded machine never make the processes look silent.
   void PlayStack() {
-    lcm::LCM lcm(csb::channel::kDefaultLcmUrl);
+    csb::Lcm lcm(csb::channel::kDefaultLcmUrl);
     int64_t utime = 1000000;
     while (!stop_) {
       csb::board_state_t board{};
@@ -98,7 +100,7 @@ class TeleopInTmux : public ::testing::Test {
     while (std::chrono::steady_clock::now() < end) lcm_.handleTimeout(10);
   }
 
-  lcm::LCM lcm_{csb::channel::kDefaultLcmUrl};
+  csb::Lcm lcm_{csb::channel::kDefaultLcmUrl};
   bool started_ = false;
   operator_command_t last_{};
   int commands_ = 0;

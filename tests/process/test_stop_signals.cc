@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <csb/channels.h>
 #include <csb/monotonic_clock.h>
 #include <csb/process/child_process.h>
@@ -38,7 +40,7 @@ class StopSignals : public ::testing::TestWithParam<Case> {};
 
 TEST_P(StopSignals, TheProcessExitsZero) {
   const Case& c = GetParam();
-  lcm::LCM lcm(channel::kDefaultLcmUrl);
+  csb::Lcm lcm(channel::kDefaultLcmUrl);
   ASSERT_TRUE(lcm.good());
   StatusCount status;
   lcm.subscribe(std::string(channel::kStatusPrefix) + c.name, &StatusCount::On, &status);

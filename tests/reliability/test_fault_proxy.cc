@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/checked_subscription.h>
 #include <csb/lcm_util/lcm_handle.h>
@@ -217,7 +218,7 @@ TEST(MessageUtime, ReadsTheFirstFieldOfAnyStackMessage) {
 
 // Over LCM: every state message comes out under the prefix, but the lost ones, and untouched.
 TEST(FaultProxy, RelaysUnderThePrefixAndLosesTheGivenFraction) {
-  lcm::LCM proxy_lcm(channel::kDefaultLcmUrl), peer(channel::kDefaultLcmUrl);
+  csb::Lcm proxy_lcm(channel::kDefaultLcmUrl), peer(channel::kDefaultLcmUrl);
   ASSERT_TRUE(proxy_lcm.good() && peer.good());
   ProxyOptions o;
   o.relayed_channels = {channel::kRobotState};

@@ -19,6 +19,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/cassie_joints.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/checked_subscription.h>
@@ -318,7 +319,7 @@ struct KillRestart {
 KillRestart KillAndRestart(const std::string& victim) {
   KillRestart r;
   const std::string dir = ::testing::TempDir() + "faults_kill_" + victim + "_" + std::to_string(getpid());
-  lcm::LCM lcm(channel::kDefaultLcmUrl);
+  csb::Lcm lcm(channel::kDefaultLcmUrl);
   EXPECT_TRUE(lcm.good());
   LoopObserver observer(&lcm);
   const YAML::Node config = YAML::LoadFile(CSB_CONTROLLER_CONFIG);

@@ -12,6 +12,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <mujoco/mujoco.h>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/process/child_process.h>
@@ -57,7 +58,7 @@ struct RunFigures {
 
 RunFigures RunSimBridge(const std::string& scene, double duration, const std::vector<std::string>& mode) {
   const char* url = csb::channel::kDefaultLcmUrl;
-  lcm::LCM lcm(url);
+  csb::Lcm lcm(url);
   if (!lcm.good()) return {};
   Client client(&lcm);
   lcm.subscribe(csb::channel::kRobotOutput, &Client::On, &client);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/board_sensors_t.hpp>
 #include <csb/channels.h>
 #include <csb/ground_truth_t.hpp>
@@ -115,7 +116,7 @@ class Client {
 
 RunRecord RunSim(const std::vector<std::string>& extra, bool send_nan_first = false, int answer_lag = 0) {
   RunRecord rec;
-  lcm::LCM lcm(kUrl);
+  csb::Lcm lcm(kUrl);
   EXPECT_TRUE(lcm.good());
   Client client(&lcm, &rec, send_nan_first, answer_lag);
   const std::string log = ::testing::TempDir() + "sim_bridge_" + std::to_string(getpid()) + ".log";

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/motor_command_t.hpp>
@@ -124,7 +125,7 @@ int Shell(const std::string& command) { return std::system(command.c_str()); }
 TEST(SimBridgeViewer, ScreenshotShowsCassieStandingOnTheBoard) {
   const char* display = std::getenv("DISPLAY");
   ASSERT_TRUE(display && *display) << "no DISPLAY: this test runs under xvfb-run (see CMakeLists.txt)";
-  lcm::LCM lcm(kUrl);
+  csb::Lcm lcm(kUrl);
   ASSERT_TRUE(lcm.good());
   HoldingClient client(&lcm);
   const std::string dir = ::testing::TempDir() + "viewer_" + std::to_string(getpid());

@@ -52,7 +52,7 @@ csb_add_gtest(test_paths SOURCES test_paths.cc LIBS csb_process yaml-cpp
 csb_add_gtest_cases(test_paths NETNS PREFIX system.paths.RandomObstacleField.
   FILTER_PREFIX Seeds/RandomObstacleField.PassedWithClearanceToTheGoal/ CASES 0 1 2 PROPERTIES TIMEOUT 900)
 # tools/mission against a stack started by hand (sim_bridge lockstep, estimator, controller): rides, then Ctrl-C.
-csb_add_gtest(test_mission_live SOURCES test_mission_live.cc LIBS csb_process csb_common csb_lcmtypes lcm::lcm
+csb_add_gtest(test_mission_live SOURCES test_mission_live.cc LIBS csb_process csb_common csb_lcmtypes csb_lcm_util lcm::lcm
   DEFINES CSB_MISSION="$<TARGET_FILE:mission>" CSB_SIM_BRIDGE="$<TARGET_FILE:sim_bridge>"
           CSB_ESTIMATOR="$<TARGET_FILE:estimator>" CSB_CONTROLLER="$<TARGET_FILE:controller>"
           CSB_CONTROLLER_CONFIG="${CMAKE_SOURCE_DIR}/controller/config/controller.yaml"

@@ -15,6 +15,8 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <csb/channels.h>
 #include <csb/ground_truth_t.hpp>
 #include <csb/operator_command_t.hpp>
@@ -62,7 +64,7 @@ class MissionLive : public ::testing::Test {
   double board_y() const { return truth_.board_planar[1]; }
   double pelvis_height() const { return truth_.pelvis_position[2] - truth_.board_position[2]; }
 
-  lcm::LCM lcm_{channel::kDefaultLcmUrl};
+  csb::Lcm lcm_{channel::kDefaultLcmUrl};
   ground_truth_t truth_{};
   operator_command_t last_command_{};
   int64_t truths_ = 0, commands_ = 0;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/monotonic_clock.h>
@@ -25,7 +26,7 @@ struct Heard {
 };
 
 TEST(LcmRelay, EveryMessageOfTheStacksNetworkArrivesOnTheSpysUnchanged) {
-  lcm::LCM stack(channel::kDefaultLcmUrl), relay_in(channel::kDefaultLcmUrl), spy(channel::kSpyLcmUrl),
+  csb::Lcm stack(channel::kDefaultLcmUrl), relay_in(channel::kDefaultLcmUrl), spy(channel::kSpyLcmUrl),
       relay_out(channel::kSpyLcmUrl);
   ASSERT_TRUE(stack.good() && relay_in.good() && spy.good() && relay_out.good());
   LcmRelay relay(&relay_in, &relay_out, ".*");

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/parse_flags.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
   if (bias.size() == 3) o.plan.gyro_bias = {bias[0], bias[1], bias[2]};
 
   volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
-  lcm::LCM lcm(url);
+  csb::Lcm lcm(url);
   csb::RequireGood(lcm, url);
   csb::fault_proxy::FaultProxy proxy(&lcm, o);
   const int rc = proxy.Run(stop);

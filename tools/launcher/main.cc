@@ -13,6 +13,8 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <csb/parse_flags.h>
 #include "csb/channels.h"
 #include "csb/stop_signal.h"
@@ -132,7 +134,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "launch: cannot create %s\n", o.run_dir.c_str());
     return 2;
   }
-  lcm::LCM lcm(o.lcm_url);
+  csb::Lcm lcm(o.lcm_url);
   if (!lcm.good()) {
     std::fprintf(stderr, "launch: cannot open LCM at '%s'\n", o.lcm_url.c_str());
     return 3;

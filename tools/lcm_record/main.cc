@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/lcm_util/log_recorder.h>
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
 
   volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
-  lcm::LCM lcm(url);
+  csb::Lcm lcm(url);
   csb::RequireGood(lcm, url);
   std::string error;
   std::unique_ptr<csb::LogRecorder> recorder = csb::LogRecorder::Open(&lcm, path, channels, others, &error);

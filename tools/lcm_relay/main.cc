@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/parse_flags.h>
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
   }
 
   volatile std::sig_atomic_t* stop = csb::InstallStopSignals();
-  lcm::LCM in(from), out(to);
+  csb::Lcm in(from), out(to);
   csb::RequireGood(in, from);
   csb::RequireGood(out, to);
   csb::lcm_relay::LcmRelay relay(&in, &out, channels);

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/parse_flags.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/checked_subscription.h>
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "mission: %s\n", e.what());
     return 2;
   }
-  lcm::LCM lcm(url);
+  csb::Lcm lcm(url);
   if (!lcm.good()) {
     std::fprintf(stderr, "mission: cannot open LCM at %s\n", url.c_str());
     return 3;

@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <csb/parse_flags.h>
 #include "csb/channels.h"
 #include "csb/stop_signal.h"
@@ -26,7 +28,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "operator: %s\n", e.what());
     return 2;
   }
-  lcm::LCM lcm(lcm_url);
+  csb::Lcm lcm(lcm_url);
   if (!lcm.good()) {
     std::fprintf(stderr, "operator: cannot open LCM at '%s'\n", lcm_url.c_str());
     return 3;

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/parse_flags.h>
 #include <csb/channels.h>
 #include <csb/lcm_util/lcm_handle.h>
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-url", url, "LCM URL");
   app.add_option("--idle-exit", idle_exit_s, "exit after this long without robot output (s)")->check(CLI::PositiveNumber);
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
-  lcm::LCM lcm(url);
+  csb::Lcm lcm(url);
   csb::RequireGood(lcm, url);
   PdHoldNode node(&lcm);
   int idle_ms = 0;

@@ -22,6 +22,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <csb/lcm_util/lcm.h>
 #include <csb/channels.h>
 #include <csb/yaml_file.h>
 #include <csb/lcm_util/checked_subscription.h>
@@ -317,7 +318,7 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, R
     std::fprintf(stderr, "scenario: controller config '%s': %s\n", o.controller_config.c_str(), e.what());
     return kBadConfiguration;
   }
-  lcm::LCM lcm(o.lcm_url);
+  csb::Lcm lcm(o.lcm_url);
   if (!lcm.good()) {
     std::fprintf(stderr, "scenario: cannot open LCM at %s\n", o.lcm_url.c_str());
     return kProcessFailed;

@@ -13,6 +13,8 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <csb/lcm_util/lcm.h>
+
 #include <csb/parse_flags.h>
 #include <csb/board_state_t.hpp>
 #include <csb/operator_command_t.hpp>
@@ -127,7 +129,7 @@ int main(int argc, char** argv) {
   app.add_option("--speed-step", limits.speed_step, "m/s per key press")->capture_default_str()
       ->check(CLI::Range(0.01, 0.5));
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
-  lcm::LCM lcm(lcm_url);
+  csb::Lcm lcm(lcm_url);
   if (!lcm.good()) {
     std::fprintf(stderr, "teleop: cannot open LCM at '%s'\n", lcm_url.c_str());
     return 3;
