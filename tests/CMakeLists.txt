@@ -30,10 +30,13 @@ if(CSB_VALGRIND AND NOT CSB_SANITIZE)
                      $<TARGET_FILE:${target}> --gtest_filter=${filter})
     set_tests_properties(memcheck.${target} PROPERTIES LABELS memcheck TIMEOUT ${timeout})
   endfunction()
-  csb_add_memcheck(snakeboard_tests 300)
+  # Left out: the tool cases (a child process and matplotlib) and the long drive runs, the bulk of its time.
+  csb_add_memcheck(snakeboard_tests 240
+    "-SnakeboardSimTool.*:Integrator.ConstraintResidualsStayAtRoundOffOverALongDriveRun:Simulation.DriveGaitClimbsAndDescendsAnIncline")
   csb_add_memcheck(path_planning_path_test 120)
   csb_add_memcheck(path_planning_planner_test 120)
-  csb_add_memcheck(qp_active_set_qp_test 120)
+  # Left out: the randomised sweeps (hundreds of problems each); the KKT and warm-start cases stay.
+  csb_add_memcheck(qp_active_set_qp_test 120 "-ActiveSetQp.RandomBalanceProblemsSatisfyKkt:ActiveSetQp.RandomDenseProblemsSatisfyKkt")
   csb_add_memcheck(qp_balance_qp_builder_test 120)
   csb_add_memcheck(qp_grasp_map_test 60)
   csb_add_memcheck(cassie_model_test_cassie_kinematics 120)
