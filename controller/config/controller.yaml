@@ -56,10 +56,11 @@ ride:
   board_yaw_per_rotor: 0.8      # the board's heading rocks by this times the rotor's swing (the rider's yaw inertia
                                 # is the larger): at speed v it sways the path sideways at v w 0.8 a_r, held to the
                                 # pad's swing budget
-  rotor_acceleration_max: 16    # rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads, with the
-                                # sway ridden out (docs/controller.md, "Limits")
-  sway_anticipation: 1.0        # share of the gait's periodic sway the CoM rides out (0: it follows the feet):
-                                # the CoM path that keeps the centre of pressure at the feet's centre
+  rotor_acceleration_max: 16    # rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads
+                                # (docs/controller.md, "Limits on the lossy board")
+  sway_anticipation: 0.0        # share of the gait's periodic sway the CoM rides out on the pendulum path that keeps
+                                # the centre of pressure at the feet's centre (0: it follows the feet). Off: with this
+                                # gait, 1.0 and 0.5 fell under 3 ms +- 1 ms of added delay (docs/controller.md)
   stop_speed: 0.03              # m/s: asked for rest and this slow, the gait stops
   stand_brake_speed: 0.1        # m/s: standing on a board rolling faster than this (pushed, or after a ride), or
                                 # without a fresh operator command: brake to stop_speed first
@@ -69,8 +70,7 @@ ride:
   swing_budget: 0.6             # the swinging pad's 2 a_p turns the board by tan(2 a_p) / 2l; at speed v the feet
                                 # carry v^2 tan(2 a_p) / 2l sideways at the gait frequency, unleaned: this share of
                                 # g min(foot_half_length / com_height, mu) (0.55 m/s^2 with the values here), less
-                                # the turn's own v^2 tan(c) / l. With the sway ridden out the centre of pressure
-                                # stays central (1/3 was the most the feet held while the CoM followed them)
+                                # the turn's own v^2 tan(c) / l (0.33 before the gait's w and rotor limit rose)
   foot_half_length: 0.08        # m, half the toe-heel distance of a foot (models/cassie.xml: 0.16 m)
   amplitude_rate: 0.2           # rad/s, slew limit on a
   kv: 1.5                       # rad per m/s, eq. 19: a = -kv (v - v_d) (3 with the weaker gait: the stronger one

@@ -117,6 +117,8 @@ TEST_F(RidePlannerTest, TurningLeavesTheGaitLessOfTheLateralBudget) {
 // The board swaying at the gait frequency moves the CoM reference off the feet's centre after one period, against
 // the sway (gait_sway.h); a board rolling straight and steady leaves it there.
 TEST_F(RidePlannerTest, TheCoMReferenceRidesOutTheBoardsSway) {
+  settings_.sway_anticipation = 1.0;  // shipped off (docs/controller.md): the mechanism, at full share
+  planner_ = RidePlanner(settings_);
   cmd_.speed_loop = true;
   cmd_.desired_speed = 0.5;
   Run(2.0);
@@ -129,6 +131,18 @@ TEST_F(RidePlannerTest, TheCoMReferenceRidesOutTheBoardsSway) {
   }
   EXPECT_LT(worst, -0.005);  // opposite the sway, a large share of its 0.02 m
   EXPECT_GT(worst, -0.02);
+}
+
+TEST_F(RidePlannerTest, WithTheShareAtZeroTheCoMFollowsTheFeet) {
+  settings_.sway_anticipation = 0.0;
+  planner_ = RidePlanner(settings_);
+  cmd_.speed_loop = true;
+  cmd_.desired_speed = 0.5;
+  for (int k = 0; k < 8000; ++k) {
+    board_.xd = 0.02 * debug_.frequency * std::cos(debug_.phase);
+    Run(kDt);
+    ASSERT_EQ(ref_.sway_offset.norm() + ref_.sway_velocity.norm() + ref_.sway_acceleration.norm(), 0.0);
+  }
 }
 
 // Braking is not the forward gait half a period later: the back pad swings in phase with the rotor and the front
