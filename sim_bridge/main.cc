@@ -16,6 +16,7 @@
 #include <csb/stop_signal.h>
 
 #include "csb/cassie_board_sim/cassie_board_sim.h"
+#include "csb/cassie_board_sim/model_variation_file.h"
 #include "scene_builder.h"
 #include "sim_config.h"
 #include "sim_loop.h"
@@ -92,6 +93,20 @@ int main(int argc, char** argv) {
   app.add_option("--slope", variation.slope, "ground slope about world x, rad; positive: uphill along the board's "
                  "initial heading (+y)")
       ->check(FiniteIn(-0.2, 0.2));
+  std::string variation_file;
+  app.add_option("--variation", variation_file, "a model variation (YAML, docs/campaigns.md); the flags above "
+                 "override its values")
+      ->check(CLI::ExistingFile);
+  std::vector<double> push_torque, friction_window;
+  app.add_option("--push-torque", push_torque, "pelvis torque: START_S,DURATION_S,TX,TY,TZ (world N m; a yaw push: TZ)")
+      ->delimiter(',')
+      ->expected(5)
+      ->check(FiniteIn(-1e4, 1e6));
+  app.add_option("--pad-friction-window", friction_window, "a patch of other friction: START_S,DURATION_S,MU, the "
+                 "foot-pad friction MU in that window")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(FiniteIn(0.0, 1e6));
   app.add_flag("--viewer", viewer, "show the simulation live in MuJoCo's window (needs a display)");
   std::string obstacles, scene_out;
   app.add_option("--obstacles", obstacles, "spheres on the ground added to the scene: X,Y,R;X,Y,R;... (m)");
@@ -108,8 +123,33 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (!push_torque.empty()) {
+    options.torque_push.start_s = push_torque[0];
+    options.torque_push.duration_s = push_torque[1];
+    for (int i = 0; i < 3; ++i) options.torque_push.force[i] = push_torque[2 + i];
+    if (push_torque[1] <= 0) {
+      std::fprintf(stderr, "sim_bridge: --push-torque: DURATION_S must be > 0\n");
+      return 2;
+    }
+  }
+  if (!friction_window.empty()) {
+    options.friction_window = {friction_window[0], friction_window[1], friction_window[2]};
+    if (friction_window[1] <= 0 || friction_window[2] <= 0 || friction_window[2] > 3) {
+      std::fprintf(stderr, "sim_bridge: --pad-friction-window: DURATION_S must be > 0 and MU in (0, 3]\n");
+      return 2;
+    }
+  }
   try {
     options.noise = csb::LoadSensorNoiseConfig(config);
+    if (!variation_file.empty()) {
+      // The file's values, then every flag given on the command line over them.
+      csb::ModelVariation merged = csb::LoadModelVariationFile(variation_file);
+      if (app.count("--pad-friction")) merged.pad_friction = variation.pad_friction;
+      if (app.count("--board-mass")) merged.board_mass = variation.board_mass;
+      if (app.count("--rolling-resistance")) merged.rolling_resistance = variation.rolling_resistance;
+      if (app.count("--slope")) merged.slope = variation.slope;
+      variation = merged;
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim_bridge: %s\n", e.what());
     return 2;
@@ -141,6 +181,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (initial_speed != 0.0) sim->SetInitialSpeed(initial_speed);
+  options.sensor_bias = {variation.gyro_bias, variation.motor_encoder_offset, variation.joint_encoder_offset};
+  options.extra_delay_steps = csb::DelayStepsOf(variation, sim->model()->opt.timestep);
+  const int pad_geom = mj_name2id(sim->model(), mjOBJ_GEOM, "pad_front_top");
+  if (pad_geom >= 0) options.pad_friction = sim->model()->geom_friction[3 * pad_geom];
+  if (pad_geom < 0 && options.friction_window.start_s >= 0) {
+    std::fprintf(stderr, "sim_bridge: --pad-friction-window: the scene has no pads\n");
+    return 2;
+  }
   std::unique_ptr<csb::LiveViewer> live_viewer;
   if (viewer) {
     live_viewer = csb::LiveViewer::Open(sim->model(), sim->data(), csb::ViewerCamera{}, &error);

@@ -20,6 +20,9 @@ double SensorModel::Gaussian(double sigma) {
 }
 
 void SensorModel::Corrupt(robot_output_t* out) {
+  for (int i = 0; i < kNumMotors; ++i) out->motor_position[i] += bias_.motor_encoder[i];
+  for (int i = 0; i < kNumEncoders; ++i) out->joint_position[i] += bias_.joint_encoder[i];
+  for (int i = 0; i < 3; ++i) out->imu_angular_velocity[i] += bias_.gyro[i];
   if (!config_.enabled) return;
   for (int i = 0; i < kNumMotors; ++i) {
     out->motor_position[i] = Quantise(out->motor_position[i], config_.motor_encoder_resolution);

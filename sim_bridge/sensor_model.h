@@ -27,16 +27,26 @@ struct SensorNoiseConfig {
   int torque_delay_steps = 6;              // simulation steps between command and applied torque
 };
 
+// Constant errors of one robot's sensors (a model variation's gyro bias and encoder offsets): added to the exact
+// readings before the noise and quantisation, and kept when the noise is off (they are the robot's, not noise).
+struct SensorBias {
+  std::array<double, 3> gyro{};                    // rad/s, IMU frame
+  std::array<double, kNumMotors> motor_encoder{};  // rad, joint side, motor order
+  std::array<double, kNumEncoders> joint_encoder{};  // rad, robot_output_t.joint_position order
+};
+
 // Adds noise and quantisation in place. Draws a fixed number of random numbers per call: deterministic.
 class SensorModel {
  public:
   SensorModel(const SensorNoiseConfig& config, uint64_t seed);
   void Corrupt(robot_output_t* out);
   void Corrupt(board_sensors_t* out);
+  void SetBias(const SensorBias& bias) { bias_ = bias; }
 
  private:
   double Gaussian(double sigma);
   SensorNoiseConfig config_;
+  SensorBias bias_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
 };

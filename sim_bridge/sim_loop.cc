@@ -19,13 +19,14 @@ SimLoop::SimLoop(lcm::LCM* lcm, std::unique_ptr<CassieBoardSim> sim, const SimLo
       sim_(std::move(sim)),
       options_(options),
       sensors_(options.noise, options.seed),
-      delay_(options.noise.enabled ? options.noise.torque_delay_steps : 0),
+      delay_((options.noise.enabled ? options.noise.torque_delay_steps : 0) + std::max(0, options.extra_delay_steps)),
       output_pub_(lcm, channel::kRobotOutput),
       board_pub_(lcm, channel::kBoardSensors),
       truth_pub_(lcm, channel::kGroundTruth, 1 << 16),
       status_(lcm, "sim_bridge") {
-  torque_delay_steps_ = options.noise.enabled ? std::clamp(options.noise.torque_delay_steps, 0,
-                                                           TorqueDelayLine::kMaxDelay) : 0;
+  torque_delay_steps_ = std::clamp((options.noise.enabled ? options.noise.torque_delay_steps : 0) +
+                                       std::max(0, options.extra_delay_steps), 0, TorqueDelayLine::kMaxDelay);
+  sensors_.SetBias(options.sensor_bias);
   lockstep_ahead_ = options.lockstep_ahead < 0 ? torque_delay_steps_
                                                : std::min(options.lockstep_ahead, torque_delay_steps_);
   if (options_.lockstep) {
@@ -206,8 +207,18 @@ void SimLoop::ApplyCommandAndStep() {
                                                     : std::array<double, kNumMotors>{}));
   }
   const PelvisPush& p = options_.push;
-  const bool pushing = p.start_s >= 0 && sim_->time() >= p.start_s && sim_->time() < p.start_s + p.duration_s;
+  const bool pushing = p.Active(sim_->time());
   sim_->SetPelvisForce(pushing ? p.force[0] : 0, pushing ? p.force[1] : 0, pushing ? p.force[2] : 0);
+  const PelvisPush& tp = options_.torque_push;
+  const bool turning = tp.Active(sim_->time());
+  sim_->SetPelvisTorque(turning ? tp.force[0] : 0, turning ? tp.force[1] : 0, turning ? tp.force[2] : 0);
+  const FrictionWindow& fw = options_.friction_window;
+  const bool slippery = fw.start_s >= 0 && sim_->time() >= fw.start_s && sim_->time() < fw.start_s + fw.duration_s;
+  if (slippery != in_friction_window_) {
+    std::string unused;  // the scene's pads were found at load (the window's friction was checked by main)
+    sim_->SetPadFriction(slippery ? fw.mu : options_.pad_friction, &unused);
+    in_friction_window_ = slippery;
+  }
   sim_->Step();
   if (options_.viewer_snapshot) options_.viewer_snapshot->Offer(sim_->data(), MonotonicMicros());
   ++seq_;

@@ -31,7 +31,16 @@ namespace csb {
 struct PelvisPush {
   double start_s = -1.0;  // < 0: no push
   double duration_s = 0.0;
-  double force[3] = {0, 0, 0};
+  double force[3] = {0, 0, 0};  // N, world (a torque push: N m, world)
+  bool Active(double t) const { return start_s >= 0 && t >= start_s && t < start_s + duration_s; }
+};
+
+// A patch of lower friction as a time window: the foot-pad contacts' friction is `mu` from start for duration s,
+// the scene's (or the variation's) before and after.
+struct FrictionWindow {
+  double start_s = -1.0;  // < 0: none
+  double duration_s = 0.0;
+  double mu = 1.0;
 };
 
 struct SimLoopOptions {
@@ -39,7 +48,12 @@ struct SimLoopOptions {
   double duration_s = 10.0;
   uint64_t seed = 1;
   SensorNoiseConfig noise;
+  SensorBias sensor_bias;      // one robot's constant sensor errors (a model variation), with or without noise
+  int extra_delay_steps = 0;   // a transport delay the controller does not know, added to the torque delay
   PelvisPush push;
+  PelvisPush torque_push;      // a torque on the pelvis (a yaw push)
+  FrictionWindow friction_window;
+  double pad_friction = 1.0;   // the pads' friction outside the window (restored after it)
   // Lockstep: how many samples may be simulated ahead of the oldest one not answered yet. An answer acts on the
   // joints only after the torque delay, so up to that many steps can be taken before it is needed without changing
   // a single torque: MuJoCo steps on one core while the estimator and the controller work on the other. -1: the
@@ -136,6 +150,7 @@ class SimLoop {
   // state behind the command acting at each step; real time, the wall-clock latency of each answered sample.
   TransportDelayWindow transport_delay_;
   int64_t last_status_us_ = -1;
+  bool in_friction_window_ = false;
 };
 
 }  // namespace csb

@@ -11,7 +11,7 @@ add_library(csb_scenario scenario/scenario.cc scenario/contact_figures.cc scenar
   scenario/mission_player.cc scenario/sample_collator.cc)
 target_include_directories(csb_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
 target_link_libraries(csb_scenario PUBLIC csb_lcm_util csb_process csb_common csb_lcmtypes csb_path_planning
-                      PRIVATE csb_yaml_file)
+                      csb_cassie_board_sim PRIVATE csb_yaml_file csb_mujoco)
 
 add_executable(scenario scenario/main.cc)
 target_compile_definitions(scenario PRIVATE

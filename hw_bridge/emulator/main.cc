@@ -14,6 +14,7 @@
 
 #include <csb/parse_flags.h>
 #include "csb/cassie_board_sim/cassie_board_sim.h"
+#include "csb/cassie_board_sim/model_variation_file.h"
 #include "csb/robot_emulator/robot_emulator.h"
 #include "csb/stop_signal.h"
 #include "sim_config.h"
@@ -64,9 +65,18 @@ int main(int argc, char** argv) {
   app.add_option("--rolling-resistance", variation.rolling_resistance,
                  "rolling resistance Crr of the wheels, a fraction of each wheel's load (scene: 0.005; 0: lossless)")
       ->check(CLI::Range(0.0, 0.1));
+  std::string variation_file;
+  app.add_option("--variation", variation_file, "a model variation (YAML, docs/campaigns.md); "
+                 "--rolling-resistance overrides its value")
+      ->check(CLI::ExistingFile);
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
 
   try {
+    if (!variation_file.empty()) {
+      csb::ModelVariation merged = csb::LoadModelVariationFile(variation_file);
+      if (app.count("--rolling-resistance")) merged.rolling_resistance = variation.rolling_resistance;
+      variation = merged;
+    }
     options.noise = csb::LoadSensorNoiseConfig(sensor_config);
   } catch (const std::exception& e) {
     return Fail(e.what());
@@ -83,6 +93,9 @@ int main(int argc, char** argv) {
   std::string error;
   auto sim = csb::CassieBoardSim::Load(scene, &error);
   if (!sim || !sim->ApplyVariation(variation, &error) || !sim->ResetToStandingPose(&error)) return Fail(error);
+  // The variation's sensor errors and its unknown delay (the emulator's cycle is the simulation's step).
+  options.sensor_bias = {variation.gyro_bias, variation.motor_encoder_offset, variation.joint_encoder_offset};
+  options.noise.torque_delay_steps += csb::DelayStepsOf(variation, sim->model()->opt.timestep);
   csb::hw_bridge::UdpTransport transport;
   if (!transport.Open(udp, &error)) return Fail(error);
   std::optional<BoardFrameSink> board;

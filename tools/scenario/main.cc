@@ -10,6 +10,8 @@
 #include <csb/parse_flags.h>
 
 
+#include <csb/cassie_board_sim/model_variation_file.h>
+
 #include "scenario.h"
 #include "scenario_runner.h"
 #include "scenario_spec_file.h"
@@ -73,6 +75,14 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plots", no_plots, "skip the figures");
   app.add_flag("--no-log", no_log, "do not record an LCM log");
   app.add_flag("--quiet", o.quiet, "no progress lines");
+  std::string variation_file;
+  app.add_option("--variation", variation_file, "a model variation for the simulation (YAML, docs/campaigns.md); "
+                 "the controller is not told")
+      ->check(CLI::ExistingFile);
+  uint64_t randomize = 0;
+  auto* randomize_flag = app.add_option("--randomize", randomize, "draw a model variation with this seed from the "
+                                        "campaign ranges (docs/campaigns.md), written to the report as variation.yaml");
+  app.get_option("--variation")->excludes(randomize_flag);
   std::string faults;
   app.add_option("--fault-proxy", faults, "run tools/fault_proxy with these arguments (e.g. \"--drop 0.1\") "
                                           "between the processes");
@@ -122,6 +132,24 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "scenario: %s: %s\n", spec_file.empty() ? name.c_str() : spec_file.c_str(), e.what());
     return 2;
+  }
+  try {
+    if (!variation_file.empty()) {
+      o.variation = csb::LoadModelVariationFile(variation_file, &o.variation_seed);
+      o.has_variation = true;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scenario: --variation: %s\n", e.what());
+    return 2;
+  }
+  if (app.count("--randomize")) {
+    std::string error;
+    if (!csb::scenario::DrawVariation(spec, o.model_dir, randomize, &o.variation, &error)) {
+      std::fprintf(stderr, "scenario: --randomize: %s\n", error.c_str());
+      return 2;
+    }
+    o.has_variation = true;
+    o.variation_seed = randomize;
   }
   o.record_log = !no_log;
   if (no_plots) o.plot_script.clear();

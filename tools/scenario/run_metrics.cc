@@ -139,6 +139,18 @@ void MetricsAccumulator::Sample(const CollatedSample& s) {
   if (spec_.path_kind == PathKind::kPaperLobes || spec_.name == "velocity")
     path_sq_ += (x - x_d) * (x - x_d), ++n_path_;
   SamplePath(time, x, y);
+  if (IsRiding(spec_) && time >= next_loop_sample_s_) {
+    next_loop_sample_s_ = time + 0.01;
+    LoopErrorSample e{time, 0.0, 0.0, false, false};
+    const bool along_y = spec_.heading_law == HeadingLaw::kConstant && std::fabs(spec_.heading_offset - M_PI / 2) < 1e-3;
+    if (spec_.path.empty()) e.heading = WrapAngle(theta - heading_d), e.has_heading = true;
+    if (!spec_.path.empty()) {
+      e.lateral = last_cross_track_, e.has_lateral = true;
+    } else if (along_y && spec_.path_kind == PathKind::kNone) {
+      e.lateral = x - (std::isnan(spec_.reference_x) ? spec_.initial_x : spec_.reference_x), e.has_lateral = true;
+    }
+    loop_errors_.push_back(e);
+  }
   for (size_t i = 0; i < spec_.obstacles.size(); ++i) {
     const double c = Clearance(x, y, theta, spec_.obstacles[i]);
     if (!m_.obstacle_clearance[i] || c < *m_.obstacle_clearance[i]) m_.obstacle_clearance[i] = c;
@@ -256,8 +268,49 @@ void MetricsAccumulator::FinishSpeedWindow() {
   m_.speed_rms_error_last_10s = std::sqrt(sq / n);
 }
 
+// Each error's trailing 1 s mean: its peak, and when its last excursion beyond the band ended.
+void MetricsAccumulator::FinishLoopErrors() {
+  struct Track {
+    bool LoopErrorSample::*has;
+    double LoopErrorSample::*value;
+    double band;
+    std::optional<double>*peak, *settle;
+  };
+  const Track tracks[2] = {
+      {&LoopErrorSample::has_heading, &LoopErrorSample::heading, kHeadingBand, &m_.heading_error_peak,
+       &m_.heading_error_settle_time_s},
+      {&LoopErrorSample::has_lateral, &LoopErrorSample::lateral, kLateralBand, &m_.lateral_error_peak,
+       &m_.lateral_error_settle_time_s}};
+  for (const Track& k : tracks) {
+    double sum = 0.0, peak = 0.0, settle = 0.0;
+    size_t first = 0;
+    int n = 0;
+    bool outside = false;
+    for (size_t i = 0; i < loop_errors_.size(); ++i) {
+      const LoopErrorSample& e = loop_errors_[i];
+      if (!(e.*k.has)) continue;
+      sum += e.*k.value, ++n;
+      while (loop_errors_[first].time < e.time - 1.0 + 1e-9) {
+        if (loop_errors_[first].*k.has) sum -= loop_errors_[first].*k.value, --n;
+        ++first;
+      }
+      const double mean = std::fabs(sum / std::max(n, 1));
+      peak = std::max(peak, mean);
+      outside = mean > k.band;
+      if (outside) settle = e.time;
+    }
+    if (n == 0 && loop_errors_.empty()) continue;
+    bool any = false;
+    for (const LoopErrorSample& e : loop_errors_) any = any || e.*k.has;
+    if (!any) continue;
+    *k.peak = peak;
+    if (!outside) *k.settle = settle;
+  }
+}
+
 void MetricsAccumulator::Finish(double wall_time_s) {
   collator_.Flush();
+  FinishLoopErrors();
   m_.wall_time_s = wall_time_s;
   m_.realtime_factor = wall_time_s > 0 ? m_.sim_time_s / wall_time_s : 0;
   m_.speed_rms_error_after_rise = Rms(speed_sq_after_rise_, n_after_rise_);
@@ -280,6 +333,7 @@ void MetricsAccumulator::SamplePath(double time, double x, double y) {
   if (path_.empty()) return;
   const path_planning::PathPoint p = path_.Project(x, y, path_progress_, 0.5, 1.0);
   path_progress_ = std::max(0.0, p.s);
+  last_cross_track_ = p.cross_track;
   const double e = std::fabs(p.cross_track);
   cross_track_sq_ += e * e, ++n_cross_track_;
   m_.path_cross_track_max = std::max(m_.path_cross_track_max, e);
@@ -358,6 +412,12 @@ std::string MetricsAccumulator::ToJson() const {
   field("lateral_drift_max", m_.lateral_drift_max);
   field("heading_rms_error", m_.heading_rms_error);
   field("path_error_rms", m_.path_error_rms);
+  field("heading_error_peak", m_.heading_error_peak);
+  field("heading_error_settle_time_s", m_.heading_error_settle_time_s);
+  field("lateral_error_peak", m_.lateral_error_peak);
+  field("lateral_error_settle_time_s", m_.lateral_error_settle_time_s);
+  o << "  \"loop_error_bands\": {\"heading\": " << kHeadingBand << ", \"lateral\": " << kLateralBand << "},\n";
+  o << "  \"variation\": " << (m_.variation_json.empty() ? std::string("null") : m_.variation_json) << ",\n";
   o << "  \"obstacles\": [";
   for (size_t i = 0; i < spec_.obstacles.size(); ++i)
     o << (i ? ", " : "") << "[" << spec_.obstacles[i].x << ", " << spec_.obstacles[i].y << ", "

@@ -53,6 +53,14 @@ struct RunMetrics {
   std::optional<ContactFigures> after_fall;  // from the fall to the end of the run
   // The path ridden (spec path): |cross-track| of the board's centre, the first time within 0.3 m of its end.
   double path_cross_track_max = 0;
+  // How fast the loops take an error out (off-reference starts, disturbances): the heading error (no path: the
+  // board's heading less the desired) and the lateral error (a path: its cross-track error; a constant law along +y:
+  // x less the line held), each averaged over the trailing second (a gait cycle, which rocks the board). Peak |mean|,
+  // and the end of the last excursion beyond the band (kHeadingBand, kLateralBand): 0 when it never left the band,
+  // null when it was outside at the run's end (or at the fall). Null without the error.
+  std::optional<double> heading_error_peak, heading_error_settle_time_s;
+  std::optional<double> lateral_error_peak, lateral_error_settle_time_s;
+  std::string variation_json;  // the run's model variation (JSON object), empty: none
   double goal_time_s = -1;          // < 0: never reached (written as null)
   double goal_distance_min = 1e9;   // m
   std::optional<double> estimator_heading_rms_error, estimator_speed_rms_error, estimator_position_drift;
@@ -72,6 +80,9 @@ class MetricsAccumulator {
   MetricsAccumulator(const MetricsAccumulator&) = delete;  // the collator calls back into this object
   MetricsAccumulator& operator=(const MetricsAccumulator&) = delete;
   void SetSceneFile(const std::string& path) { m_.scene_file = path; }
+  void SetVariationJson(const std::string& json) { m_.variation_json = json; }
+  static constexpr double kHeadingBand = 0.1;  // rad
+  static constexpr double kLateralBand = 0.1;  // m
   // The messages of the run as they arrive, in any order; each is taken with the sample it names.
   void OnTruth(const ground_truth_t& t) { collator_.OnTruth(t); }
   void OnDebug(const controller_debug_t& d) { collator_.OnDebug(d); }
@@ -114,6 +125,14 @@ class MetricsAccumulator {
   bool started_ = false;
   double x0_ = 0, y0_ = 0;
   int64_t next_sample_us_ = 0;
+  struct LoopErrorSample {
+    double time, heading, lateral;
+    bool has_heading, has_lateral;
+  };
+  std::vector<LoopErrorSample> loop_errors_;  // 10 ms samples until the fall
+  double next_loop_sample_s_ = 0;
+  double last_cross_track_ = 0;
+  void FinishLoopErrors();
   std::vector<SpeedSample> speeds_;  // 10 ms samples until the fall, for the window taken from the real end
   double speed_sq_after_rise_ = 0, heading_sq_ = 0, path_sq_ = 0;
   int n_after_rise_ = 0, n_heading_ = 0, n_path_ = 0;

@@ -185,7 +185,8 @@ operator_command_t OperatorCommandAt(const ScenarioSpec& s, double t, const boar
   c.heading_loop = !c.lateral_loop;
   double slope = 0.0, curvature = 0.0;
   c.desired_lateral = DesiredLateral(s, board.y, &slope, &curvature);
-  if (s.path_kind == PathKind::kNone) c.desired_lateral += s.initial_x;  // along +y: the line through the start
+  // Along +y: the line through the start, or the spec's reference line.
+  if (s.path_kind == PathKind::kNone) c.desired_lateral += std::isnan(s.reference_x) ? s.initial_x : s.reference_x;
   c.desired_lateral_rate = slope * board.yd;
   if (c.lateral_loop) {
     // Along the path x_d(y) the heading is its tangent: pi/2 - atan(dx_d/dy), turning as the board moves along y.

@@ -2,6 +2,7 @@
 // Defaults are the paper's values; every parameter can be overridden from the scenario runner's command line.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,6 +63,13 @@ struct ScenarioSpec {
   std::vector<path_planning::Point2> path;       // the path ridden (waypoints rounded or planned): PreparePath
   double push_force_x = 0, push_force_z = 0;     // N, world, with push_force_y
   bool noise = true;                             // the simulated sensors' noise
+  // Off the reference and disturbed (the loops' tests): the line x the lateral loop holds under a constant law
+  // along +y (NaN: the line through the start), a torque on the pelvis (N m, world; a yaw push) and a time window
+  // of other foot-pad friction in the simulation (a patch of lower friction; the controller is not told).
+  double reference_x = std::nan("");
+  double torque_push_start_s = -1, torque_push_duration_s = 0.1;
+  double torque_push[3] = {0, 0, 0};
+  double low_friction_start_s = -1, low_friction_duration_s = 0, low_friction_mu = 0;
 };
 
 // Fills spec->path from its waypoints (corners rounded to arcs the board can ride at the spec's speed) or plans it

@@ -22,7 +22,9 @@
 #include <lcm/lcm-cpp.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <csb/cassie_board_sim/model_variation_file.h>
 #include <csb/channels.h>
+#include <csb/mujoco/mujoco_handles.h>
 #include <csb/yaml_file.h>
 #include <csb/lcm_util/checked_subscription.h>
 #include <csb/lcm_util/lcm_handle.h>
@@ -207,9 +209,11 @@ std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOpt
   }
   sim.insert(sim.end(), {"--latency-histogram", o.out_dir + "/latency_histogram.csv"});
   // The feet meet the pads with the scenario's friction in the simulation too, not only in the controller.
-  sim.insert(sim.end(), {"--pad-friction", Fmt(spec.friction_coefficient)});
-  if (spec.board_mass > 0) sim.insert(sim.end(), {"--board-mass", Fmt(spec.board_mass)});
-  sim.insert(sim.end(), {"--rolling-resistance", Fmt(spec.rolling_resistance)});
+  const ModelVariation& v = o.variation;
+  if (v.pad_friction < 0) sim.insert(sim.end(), {"--pad-friction", Fmt(spec.friction_coefficient)});
+  if (spec.board_mass > 0 && v.board_mass < 0) sim.insert(sim.end(), {"--board-mass", Fmt(spec.board_mass)});
+  if (std::isnan(v.rolling_resistance))
+    sim.insert(sim.end(), {"--rolling-resistance", Fmt(spec.rolling_resistance)});
   if (spec.slope != 0.0) sim.insert(sim.end(), {"--slope", Fmt(spec.slope)});
   if (spec.initial_speed != 0.0) sim.insert(sim.end(), {"--initial-speed", Fmt(spec.initial_speed)});
   if (HasStartPose(spec)) sim.insert(sim.end(), {"--initial-pose", StartPose(spec)});
@@ -217,6 +221,16 @@ std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOpt
     sim.insert(sim.end(), {"--push", Fmt(spec.push_start_s) + "," + Fmt(spec.push_duration_s) + "," +
                                          Fmt(spec.push_force_x) + "," + Fmt(spec.push_force_y) + "," +
                                          Fmt(spec.push_force_z)});
+  if (spec.torque_push_start_s >= 0)
+    sim.insert(sim.end(), {"--push-torque", Fmt(spec.torque_push_start_s) + "," + Fmt(spec.torque_push_duration_s) +
+                                                "," + Fmt(spec.torque_push[0]) + "," + Fmt(spec.torque_push[1]) + "," +
+                                                Fmt(spec.torque_push[2])});
+  if (spec.low_friction_start_s >= 0)
+    sim.insert(sim.end(), {"--pad-friction-window", Fmt(spec.low_friction_start_s) + "," +
+                                                        Fmt(spec.low_friction_duration_s) + "," +
+                                                        Fmt(spec.low_friction_mu)});
+  // A model variation: the file in the report; the values it sets are not also given as flags (they would win).
+  if (!o.variation_file.empty()) sim.insert(sim.end(), {"--variation", o.variation_file});
   // The spec's obstacles become spheres of the simulated scene, written to the report (scene.xml): one list for
   // the simulation, the metrics and the plots.
   if (!spec.obstacles.empty()) {
@@ -285,12 +299,31 @@ void DrawFigures(const RunnerOptions& o) {
 
 }  // namespace
 
+bool DrawVariation(const ScenarioSpec& spec, const std::string& model_dir, uint64_t seed, ModelVariation* v,
+                   std::string* error) {
+  const MjModelPtr model = LoadMjModel(model_dir + "/" + spec.scene, error);
+  if (!model) return false;
+  *v = DrawModelVariation(model.get(), seed);
+  return true;
+}
+
 RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, RunMetrics* out) {
-  const RunnerOptions o = WithLargeReceiveBuffers(options);
+  RunnerOptions o = WithLargeReceiveBuffers(options);
   std::string error;
   if (!PrepareReportDirectory(o.out_dir, o.overwrite, &error)) {
     std::fprintf(stderr, "scenario: %s\n", error.c_str());
     return kBadConfiguration;
+  }
+  if (o.has_variation) {
+    // The variation of the run, as the file sim_bridge reads and `scenario --variation` takes back.
+    o.variation_file = o.out_dir + "/variation.yaml";
+    std::ofstream file(o.variation_file);
+    file << "# The model variation of this run (docs/campaigns.md): scenario ... --variation " << o.variation_file
+         << "\n" << ModelVariationYaml(o.variation, o.variation_seed);
+    if (!file) {
+      std::fprintf(stderr, "scenario: cannot write '%s'\n", o.variation_file.c_str());
+      return kBadConfiguration;
+    }
   }
   const std::string scene = o.model_dir + "/" + spec.scene;
   if (access(scene.c_str(), R_OK) != 0) {
@@ -300,6 +333,7 @@ RunOutcome RunScenario(const ScenarioSpec& spec, const RunnerOptions& options, R
   const RealtimePriorities priorities = PrioritiesAround(o.realtime ? o.realtime_priority : 0);
   EnterRealtimeScheduling(priorities.loop);  // inherited by the estimator, the controller and the proxy
   MetricsAccumulator metrics(spec);
+  if (o.has_variation) metrics.SetVariationJson(ModelVariationJson(o.variation, o.variation_seed));
   // With obstacles sim_bridge writes the scene it simulates into the report: that is the scene of the run.
   metrics.SetSceneFile(spec.obstacles.empty() ? scene : o.out_dir + "/scene.xml");
   if (!spec.path.empty()) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <csb/cassie_board_sim/model_variation.h>
 #include <csb/channels.h>
 
 #include "run_metrics.h"
@@ -33,7 +34,19 @@ struct RunnerOptions {
   // When set, tools/fault_proxy runs with these arguments between sim_bridge, the estimator and the controller
   // (they read its FAULT_ channels) and writes its counters to fault_proxy.json in the report directory.
   std::vector<std::string> fault_proxy_args;
+  // A model variation for the simulation (scenario --variation / --randomize), written to the report directory as
+  // variation.yaml and recorded in metrics.json; the controller is not told. variation_file is the path sim_bridge
+  // reads (set by PrepareVariation).
+  bool has_variation = false;
+  ModelVariation variation;
+  uint64_t variation_seed = 0;
+  std::string variation_file;
 };
+
+// Draws the variation of `seed` for the spec's scene (scenario --randomize): the scene's robot bodies are loaded
+// from model_dir. False with a reason when the scene cannot be loaded.
+bool DrawVariation(const ScenarioSpec& spec, const std::string& model_dir, uint64_t seed, ModelVariation* v,
+                   std::string* error);
 
 // How a run ended, as the runner's exit code.
 enum RunOutcome : int {

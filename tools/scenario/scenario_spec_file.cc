@@ -206,12 +206,37 @@ void ReadPushes(const Reader& r, const YAML::Node& n, ScenarioSpec* s) {
   s->push_force_x = p[2], s->push_force_y = p[3], s->push_force_z = p[4];
 }
 
+// A torque on the pelvis (a yaw push): one row [start s, duration s, tx, ty, tz] (N m, world).
+void ReadTorquePushes(const Reader& r, const YAML::Node& n, ScenarioSpec* s) {
+  const auto rows = r.Rows(n, "torque_pushes", 5, "[start s, duration s, tx, ty, tz] (N m, world)");
+  if (rows.size() > 1) r.Fail(n[1], "torque_pushes[1]", "sim_bridge applies one torque push per run");
+  s->torque_push_start_s = -1;
+  if (rows.empty()) return;
+  const auto& p = rows[0];
+  if (p[0] < 0) r.Fail(n[0], "torque_pushes[0]", "the start time must be >= 0");
+  if (!(p[1] > 0) || p[1] > 10) r.Fail(n[0], "torque_pushes[0]", "the duration must be in (0, 10] s");
+  for (int k = 2; k < 5; ++k)
+    if (std::fabs(p[k]) > 1000) r.Fail(n[0], "torque_pushes[0]", "a torque component beyond 1000 N m");
+  s->torque_push_start_s = p[0], s->torque_push_duration_s = p[1];
+  for (int k = 0; k < 3; ++k) s->torque_push[k] = p[2 + k];
+}
+
+// A patch of lower friction: [start s, duration s, mu] of the foot-pad contacts in the simulation (the controller
+// keeps assuming the spec's mu).
+void ReadLowFriction(const Reader& r, const YAML::Node& n, ScenarioSpec* s) {
+  if (!n.IsSequence() || n.size() != 3) r.Fail(n, "low_friction", "expected [start s, duration s, mu]");
+  const double start = r.Number(n[0], "low_friction", 0.0, 3600.0);
+  const double duration = r.Number(n[1], "low_friction", 0.001, 3600.0);
+  const double mu = r.Number(n[2], "low_friction", 0.05, 3.0);
+  s->low_friction_start_s = start, s->low_friction_duration_s = duration, s->low_friction_mu = mu;
+}
+
 ScenarioSpec FromNode(const YAML::Node& root, const std::string& source) {
   const Reader r(source);
   if (!root.IsDefined() || root.IsNull()) r.Fail(root, "(file)", "empty: a spec is a mapping of keys to values");
   r.OnlyKeys(root, "", {"base", "name", "duration", "scene", "slope", "initial", "speed", "drive", "ride", "heading",
                         "path", "path_closed", "goal", "obstacles", "lean", "mu", "board_mass", "rolling_resistance", "pushes", "seed",
-                        "noise"});
+                        "noise", "reference_x", "torque_pushes", "low_friction"});
   ScenarioSpec s;
   if (root["base"]) {
     std::set<std::string> names(ScenarioNames().begin(), ScenarioNames().end());
@@ -245,6 +270,9 @@ ScenarioSpec FromNode(const YAML::Node& root, const std::string& source) {
   if (root["rolling_resistance"])
     s.rolling_resistance = r.Number(root["rolling_resistance"], "rolling_resistance", 0.0, 0.1);
   if (root["pushes"]) ReadPushes(r, root["pushes"], &s);
+  if (root["torque_pushes"]) ReadTorquePushes(r, root["torque_pushes"], &s);
+  if (root["low_friction"]) ReadLowFriction(r, root["low_friction"], &s);
+  if (root["reference_x"]) s.reference_x = r.Number(root["reference_x"], "reference_x", -1000.0, 1000.0);
   if (root["seed"]) {
     const double seed = r.Number(root["seed"], "seed", 0, 4294967295.0);
     if (seed != std::floor(seed)) r.Fail(root["seed"], "seed", "expected a whole number");

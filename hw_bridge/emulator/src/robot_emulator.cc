@@ -32,6 +32,7 @@ RobotEmulator::RobotEmulator(std::unique_ptr<CassieBoardSim> sim, hw_bridge::Udp
       trace_(options.trace_capacity),
       held_(options.hold_s != 0.0),
       packet_(MakeRobotStatePacket()) {
+  sensors_.SetBias(options.sensor_bias);
   sim_->ReadRobotOutput(&sensed_);
   sim_->ReadGroundTruth(&truth_);  // sizes its arrays once, before the loop
   for (int m = 0; m < kNumMotors; ++m) true_velocity_[m] = sensed_.motor_velocity[m];

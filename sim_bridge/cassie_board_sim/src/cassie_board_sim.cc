@@ -230,6 +230,13 @@ void CassieBoardSim::SetPelvisForce(double fx, double fy, double fz) {
   f[2] = fz;
 }
 
+void CassieBoardSim::SetPelvisTorque(double tx, double ty, double tz) {
+  mjtNum* f = data_->xfrc_applied + 6 * index_.pelvis_body;
+  f[3] = tx;
+  f[4] = ty;
+  f[5] = tz;
+}
+
 // Control hook as in MuJoCo's own split step: the state for the readings was computed by mj_step1; mj_step2 applies
 // the controls and integrates, and mj_step1 prepares the next readings.
 void CassieBoardSim::Step() {

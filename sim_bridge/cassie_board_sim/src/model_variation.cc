@@ -1,6 +1,8 @@
 #include "csb/cassie_board_sim/model_variation.h"
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include "csb/cassie_board_sim/wheel_rolling_resistance.h"
 
@@ -13,8 +15,10 @@ bool InBoardSubtree(const mjModel* m, int body, int board) {
   return false;
 }
 
+}  // namespace
+
 // MuJoCo takes the larger friction of the two geoms in contact: both sides, pads and foot contacts, get the value.
-bool SetPadFriction(double mu, mjModel* m, std::string* error) {
+bool SetPadContactFriction(double mu, mjModel* m, std::string* error) {
   static const char* const kGeoms[] = {"pad_front_top",    "pad_back_top",      "left_toe_contact",
                                        "left_heel_contact", "right_toe_contact", "right_heel_contact"};
   for (const char* name : kGeoms) {
@@ -27,6 +31,8 @@ bool SetPadFriction(double mu, mjModel* m, std::string* error) {
   }
   return true;
 }
+
+namespace {
 
 bool ScaleBoardMass(double kg, mjModel* m, mjData* d, std::string* error) {
   const int board = mj_name2id(m, mjOBJ_BODY, "board");
@@ -63,6 +69,136 @@ bool TiltGround(double slope, mjModel* m, std::string* error) {
   return true;
 }
 
+
+bool InRange(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+
+std::string Num(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+// The pelvis and every body below it: the robot.
+bool IsRobotBody(const mjModel* m, int body) {
+  const int pelvis = mj_name2id(m, mjOBJ_BODY, "pelvis");
+  return pelvis >= 0 && InBoardSubtree(m, body, pelvis);
+}
+
+bool ScaleBodyMasses(const ModelVariation& v, mjModel* m, std::string* error) {
+  for (const auto& [name, scale] : v.body_mass_scale) {
+    if (!InRange(scale, 0.5, 2.0)) {
+      *error = "body mass scale of '" + name + "' must be in [0.5, 2], got " + Num(scale);
+      return false;
+    }
+    const int b = mj_name2id(m, mjOBJ_BODY, name.c_str());
+    if (b < 0 || !IsRobotBody(m, b)) {
+      *error = "body mass scale: the scene has no robot body '" + name + "'";
+      return false;
+    }
+    m->body_mass[b] *= scale;
+    for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] *= scale;
+  }
+  return true;
+}
+
+bool ShiftPelvisCom(const std::array<double, 3>& offset, mjModel* m, std::string* error) {
+  for (double o : offset) {
+    if (!InRange(o, -0.05, 0.05)) {
+      *error = "pelvis centre-of-mass offset must be within +-0.05 m on each axis";
+      return false;
+    }
+  }
+  const int pelvis = mj_name2id(m, mjOBJ_BODY, "pelvis");
+  if (pelvis < 0) {
+    *error = "scene has no body 'pelvis'";
+    return false;
+  }
+  for (int k = 0; k < 3; ++k) m->body_ipos[3 * pelvis + k] += offset[k];
+  return true;
+}
+
+// A motor's torque constant: the actuator's gain, so that the same command gives the scaled torque up to the
+// scaled limit (the command is clipped to ctrlrange before the gain).
+bool ScaleMotorTorques(const std::array<double, kNumMotors>& scale, mjModel* m, std::string* error) {
+  for (int i = 0; i < kNumMotors; ++i) {
+    if (!InRange(scale[i], 0.5, 1.5)) {
+      *error = "motor torque scale of " + std::string(kMotorNames[i]) + " must be in [0.5, 1.5], got " +
+               Num(scale[i]);
+      return false;
+    }
+    const int a = mj_name2id(m, mjOBJ_ACTUATOR, std::string(kMotorNames[i]).c_str());
+    if (a < 0 || m->actuator_gaintype[a] != mjGAIN_FIXED || m->actuator_biastype[a] != mjBIAS_NONE) {
+      *error = "scene has no motor '" + std::string(kMotorNames[i]) + "' with a fixed gain";
+      return false;
+    }
+    m->actuator_gainprm[mjNGAIN * a] *= scale[i];
+  }
+  return true;
+}
+
+// Damping and dry friction of the hinges of the robot and of the pad pivots; the wheels' dry friction is their
+// rolling resistance (wheel_rolling_resistance.h), set from their loads.
+bool ScaleJointLosses(double damping, double friction, mjModel* m, std::string* error) {
+  if (!InRange(damping, 0.1, 10.0) || !InRange(friction, 0.1, 10.0)) {
+    *error = "joint damping and friction scales must be in [0.1, 10]";
+    return false;
+  }
+  const int pad_back = mj_name2id(m, mjOBJ_JOINT, "pad_back"), pad_front = mj_name2id(m, mjOBJ_JOINT, "pad_front");
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] == mjJNT_FREE) continue;
+    if (!IsRobotBody(m, m->jnt_bodyid[j]) && j != pad_back && j != pad_front) continue;
+    const int dofs = m->jnt_type[j] == mjJNT_BALL ? 3 : 1;
+    for (int k = 0; k < dofs; ++k) {
+      m->dof_damping[m->jnt_dofadr[j] + k] *= damping;
+      m->dof_frictionloss[m->jnt_dofadr[j] + k] *= friction;
+    }
+  }
+  return true;
+}
+
+bool ScaleSprings(double scale, mjModel* m, std::string* error) {
+  if (!InRange(scale, 0.5, 2.0)) {
+    *error = "spring stiffness scale must be in [0.5, 2], got " + Num(scale);
+    return false;
+  }
+  for (const char* name : {"left_shin", "left_heel_spring", "right_shin", "right_heel_spring"}) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, name);
+    if (j < 0) {
+      *error = std::string("scene has no spring joint '") + name + "'";
+      return false;
+    }
+    m->jnt_stiffness[j] *= scale;
+  }
+  return true;
+}
+
+// Both pad pivots moved along the board's axis, away from its centre by `offset`.
+bool MovePads(double offset, mjModel* m, std::string* error) {
+  if (!InRange(offset, -0.02, 0.02)) {
+    *error = "pad offset must be within +-0.02 m, got " + Num(offset);
+    return false;
+  }
+  for (const char* name : {"pad_back", "pad_front"}) {
+    const int b = mj_name2id(m, mjOBJ_BODY, name);
+    if (b < 0) {
+      *error = std::string("scene has no body '") + name + "'";
+      return false;
+    }
+    double* x = m->body_pos + 3 * b;
+    x[0] += x[0] < 0 ? -offset : offset;
+  }
+  return true;
+}
+
+// Uniform in [lo, hi) from the generator's raw bits: the same numbers with every standard library.
+double Uniform(std::mt19937_64* rng, double lo, double hi) {
+  const double u = static_cast<double>((*rng)() >> 11) * (1.0 / 9007199254740992.0);
+  return lo + (hi - lo) * u;
+}
+double LogUniform(std::mt19937_64* rng, double lo, double hi) {
+  return std::exp(Uniform(rng, std::log(lo), std::log(hi)));
+}
+
 }  // namespace
 
 double BoardMass(const mjModel* m) {
@@ -80,7 +216,7 @@ bool ApplyModelVariation(const ModelVariation& v, mjModel* m, mjData* d, std::st
       *error = "pad friction must be in (0, 3]";
       return false;
     }
-    if (!SetPadFriction(v.pad_friction, m, error)) return false;
+    if (!SetPadContactFriction(v.pad_friction, m, error)) return false;
   }
   if (!(v.board_mass < 0)) {
     if (!std::isfinite(v.board_mass) || v.board_mass <= 0 || v.board_mass > 50) {
@@ -103,7 +239,72 @@ bool ApplyModelVariation(const ModelVariation& v, mjModel* m, mjData* d, std::st
     }
     if (!TiltGround(v.slope, m, error)) return false;
   }
+  if (!ScaleBodyMasses(v, m, error) || !ShiftPelvisCom(v.pelvis_com_offset, m, error) ||
+      !ScaleMotorTorques(v.motor_torque_scale, m, error) ||
+      !ScaleJointLosses(v.joint_damping_scale, v.joint_friction_scale, m, error) ||
+      !ScaleSprings(v.spring_stiffness_scale, m, error) || !MovePads(v.pad_offset, m, error))
+    return false;
+  if (!CheckLoopVariation(v, error)) return false;
+  mj_setConst(m, d);  // the masses, the pads' places and the springs' rest forces enter derived constants
   return true;
+}
+
+bool CheckLoopVariation(const ModelVariation& v, std::string* error) {
+  for (double b : v.gyro_bias) {
+    if (!InRange(b, -0.05, 0.05)) {
+      *error = "gyro bias must be within +-0.05 rad/s on each axis, got " + Num(b);
+      return false;
+    }
+  }
+  for (double o : v.motor_encoder_offset) {
+    if (!InRange(o, -0.01, 0.01)) {
+      *error = "motor encoder offsets must be within +-0.01 rad, got " + Num(o);
+      return false;
+    }
+  }
+  for (double o : v.joint_encoder_offset) {
+    if (!InRange(o, -0.01, 0.01)) {
+      *error = "joint encoder offsets must be within +-0.01 rad, got " + Num(o);
+      return false;
+    }
+  }
+  if (!InRange(v.transport_delay_s, 0.0, 0.01)) {
+    *error = "transport delay must be in [0, 0.01] s, got " + Num(v.transport_delay_s);
+    return false;
+  }
+  return true;
+}
+
+int DelayStepsOf(const ModelVariation& v, double timestep_s) {
+  return static_cast<int>(std::lround(v.transport_delay_s / timestep_s));
+}
+
+ModelVariation DrawModelVariation(const mjModel* m, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  ModelVariation v;
+  // The order of the draws is part of the format: a seed names the same variation for as long as it holds.
+  for (int b = 1; b < m->nbody; ++b) {
+    if (!IsRobotBody(m, b) || m->body_mass[b] <= 0) continue;
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    const double scale = Uniform(&rng, 0.9, 1.1);
+    if (name != nullptr) v.body_mass_scale.emplace_back(name, scale);
+  }
+  for (double& o : v.pelvis_com_offset) o = Uniform(&rng, -0.02, 0.02);
+  for (double& s : v.motor_torque_scale) s = Uniform(&rng, 0.9, 1.1);
+  v.joint_damping_scale = LogUniform(&rng, 0.5, 2.0);
+  v.joint_friction_scale = LogUniform(&rng, 0.5, 2.0);
+  v.spring_stiffness_scale = Uniform(&rng, 0.85, 1.15);
+  v.pad_friction = Uniform(&rng, 0.5, 1.2);
+  v.board_mass = Uniform(&rng, 2.0, 5.0);
+  v.pad_offset = Uniform(&rng, -0.005, 0.005);
+  v.rolling_resistance = Uniform(&rng, 0.002, 0.01);
+  constexpr double kGyroBias = 0.5 * M_PI / 180.0;  // rad/s: VN-100 turn-on bias, uncalibrated (docs/campaigns.md)
+  for (double& b : v.gyro_bias) b = Uniform(&rng, -kGyroBias, kGyroBias);
+  constexpr double kEncoderOffset = 0.1 * M_PI / 180.0;  // rad: an absolute encoder's integral accuracy
+  for (double& o : v.motor_encoder_offset) o = Uniform(&rng, -kEncoderOffset, kEncoderOffset);
+  for (double& o : v.joint_encoder_offset) o = Uniform(&rng, -kEncoderOffset, kEncoderOffset);
+  v.transport_delay_s = Uniform(&rng, 0.0, 0.002);
+  return v;
 }
 
 }  // namespace csb

@@ -75,6 +75,8 @@ def job_line(run, out_dir, root, build, duration, netns=True, extra_args=()):
         cmd += ["--slope", repr(run["slope"])]
     if run["noise"] == "off":
         cmd.append("--no-noise")
+    if run.get("randomize") is not None:
+        cmd += ["--randomize", str(run["randomize"])]
     cmd += list(extra_args)
     quoted_dir = shlex.quote(run_dir)
     return (f"mkdir -p {quoted_dir} && {{ {' '.join(shlex.quote(c) for c in cmd)} > {quoted_dir}/sweep.log 2>&1; "
@@ -228,6 +230,10 @@ def collect(out_dir):
     write_csv(os.path.join(out_dir, "summary.csv"), table, SUMMARY_COLUMNS)
     write_markdown(os.path.join(out_dir, "summary.md"), table, SUMMARY_COLUMNS,
                    f"Sweep of {', '.join(sorted({r['scenario'] for r in runs}))}: {len(rows)} runs")
+    if runs and all(r.get("randomize") is not None for r in runs):
+        from . import campaign  # a randomized campaign: its own tables besides the sweep's
+        first = runs[0]
+        campaign.write(out_dir, runs, first["root"], first["build"], first.get("reproduce_args", []))
     return rows, table
 
 

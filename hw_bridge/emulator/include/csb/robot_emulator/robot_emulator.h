@@ -48,6 +48,7 @@ struct EmulatorOptions {
   double safe_torque_off_after_s = -1.0;  // the switch trips this long after Run starts; < 0: never by itself
   uint64_t seed = 1;
   SensorNoiseConfig noise;  // sensor imperfections; its torque_delay_steps is the actuation delay
+  SensorBias sensor_bias;   // one robot's constant sensor errors (a model variation), with or without noise
   DriveLimits drives = CassieDriveLimits();
   size_t trace_capacity = 0;  // cycles recorded for the trace file
   // The operator's transmitter: channel values changed at times after the release (channel 8 below 1 engages

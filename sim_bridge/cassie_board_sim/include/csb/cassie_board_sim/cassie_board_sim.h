@@ -67,6 +67,10 @@ class CassieBoardSim {
   void SetMotorTorques(const std::array<double, kNumMotors>& torque);
   // A force on the pelvis (world frame, N) applied until changed.
   void SetPelvisForce(double fx, double fy, double fz);
+  // A torque on the pelvis (world frame, N m) applied until changed (a yaw push: tz).
+  void SetPelvisTorque(double tx, double ty, double tz);
+  // The foot-pad contacts' friction changed mid-run (a patch of lower friction); false when the scene lacks them.
+  bool SetPadFriction(double mu, std::string* error) { return SetPadContactFriction(mu, model_.get(), error); }
   void Step();
 
   double time() const { return data_->time; }
