@@ -165,6 +165,7 @@ TEST(ModelVariationApply, EveryDrawLeavesCassieStandingOnThePads) {
     std::string error;
     ASSERT_TRUE(sim->ApplyVariation(DrawModelVariation(sim->model(), seed), &error)) << error;
     ASSERT_TRUE(sim->ResetToStandingPose(&error)) << "draw " << seed << ": " << error;
+    for (int k = 0; k < 40; ++k) sim->Step();  // 20 ms: the feet settle into the pads, too short to sag
     ground_truth_t t{};
     sim->ReadGroundTruth(&t);
     EXPECT_GT(t.pelvis_position[2], 0.9) << "draw " << seed;

@@ -46,6 +46,18 @@ set_tests_properties(tools.sweep_slurm tools.sweep_slurm.TablesMatchALocalRun PR
 # The tables of the Slurm sweep and of the local sweep match because lockstep runs are bit-identical run to run
 # (docs/realtime.md, "Lockstep determinism").
 csb_tools_test(tools.render test_render NETNS)
+# Randomized campaigns (tools/sweep --randomize): a 6-draw campaign of 2 s velocity runs, two at a time (~40 s).
+csb_tools_test(tools.campaign test_campaign NETNS)
+
+# The feedback loops exercised (the specs of tools/scenario/specs/loops/, judged by tools/scenario/bounds.yaml):
+# started off the reference and disturbed, with the shipped gains (one 15 s run each), and the mutation check: the
+# controller config with each loop's gains zeroed in turn fails a case, named in the output (five runs, ~2 min).
+foreach(case OffReference OffSpeed ShoveOnPath YawPush LowFrictionPatch)
+  csb_tools_test(system.loops.${case} test_loops.${case} NETNS)
+endforeach()
+csb_tools_test(system.loops.MutationCheck test_loops.MutationCheck NETNS)
+math(EXPR mutation_timeout "600 * ${CSB_TEST_TIME_SCALE}")
+set_tests_properties(system.loops.MutationCheck PROPERTIES TIMEOUT ${mutation_timeout})
 
 # tools/lcm_relay: the stack's mpudpm traffic republished on udpm for Java's lcm-spy.
 csb_add_gtest(tools_lcm_relay_tests SOURCES test_lcm_relay.cc LIBS csb_lcm_relay csb_lcm_util csb_common NETNS

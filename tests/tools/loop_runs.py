@@ -15,11 +15,11 @@ CONTROLLER_CONFIG = os.path.join(tool_paths.SOURCE_DIR, "controller", "config", 
 # The cases: a spec (or a named scenario with arguments) and the bounds table entry that judges it.
 CASES = {
     "off_reference": {"spec": "off_reference.yaml", "bounds": "off_reference"},
+    "off_speed": {"spec": "off_speed.yaml", "bounds": "off_speed"},
     "shove_on_path": {"spec": "shove_on_path.yaml", "bounds": "shove_on_path"},
     "yaw_push": {"spec": "yaw_push.yaml", "bounds": "yaw_push"},
     "low_friction_patch": {"spec": "low_friction_patch.yaml", "bounds": "low_friction_patch"},
     "sinusoid_short": {"name": "sinusoid", "args": ["--duration", "4"], "bounds": "sinusoid_short"},
-    "stand_short": {"name": "push", "args": ["--duration", "12"], "bounds": "push_short"},
 }
 
 

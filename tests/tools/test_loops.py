@@ -14,12 +14,15 @@ import tool_paths  # noqa: F401  (sets the paths)
 
 # Each loop, the gains that cut it (controller/config/controller.yaml) and the cases tried on it in turn, cheapest
 # and likeliest first; the first that fails catches it.
+# Measured: off_reference catches the speed (never inside 0.05 m/s), heading (0.78 m off the line at the end),
+# lateral (0.35 m off) and balance-rate cuts (26 slips, the line never regained); the 4 s sinusoid the lean cut
+# (3 slips).
 MUTANTS = [
-    ("speed", {"ride.kv": 0.0, "ride.ki_speed": 0.0}, ["off_reference", "low_friction_patch"]),
-    ("heading", {"ride.k_heading": 0.0, "ride.d_heading": 0.0}, ["yaw_push", "off_reference"]),
+    ("speed", {"ride.kv": 0.0, "ride.ki_speed": 0.0}, ["off_reference", "off_speed"]),
+    ("heading", {"ride.k_heading": 0.0, "ride.d_heading": 0.0}, ["off_reference", "yaw_push"]),
     ("lateral", {"ride.k_lateral": 0.0, "ride.d_lateral": 0.0}, ["off_reference", "shove_on_path"]),
     ("lean", {"ride.lean_max": 0.0}, ["sinusoid_short"]),
-    ("balance rate", {"balance.dr": [0.0, 0.0, 0.0]}, ["stand_short", "yaw_push"]),
+    ("balance rate", {"balance.dr": [0.0, 0.0, 0.0]}, ["off_reference", "yaw_push"]),
 ]
 
 
@@ -52,6 +55,10 @@ class LoopCase(unittest.TestCase):
 
 class OffReference(LoopCase):
     case = "off_reference"
+
+
+class OffSpeed(LoopCase):
+    case = "off_speed"
 
 
 class ShoveOnPath(LoopCase):

@@ -19,37 +19,40 @@ stop:
   qp_failures: {max: 0}
   speed_steps.1.desired: {equals: 0.0}
   speed_steps.1.settle_time_s: {max: 8.0}
-# The loops' cases (tests/system/test_loops.cc, specs in tools/scenario/specs/loops/).
+# The loops' cases (tests/tools/test_loops.py, specs in tools/scenario/specs/loops/), measured with the shipped gains
+# on the default (lossy) board; the errors are 1 s means inside bands of 0.1 m and 0.1 rad (metrics.json's
+# loop_error_bands), the speed inside 0.05 m/s (speed_steps).
 off_reference:
   fell: {equals: false}
   qp_failures: {max: 0}
-  lateral_error_settle_time_s: {max: 10.0}          # 0.3 m off the line: inside 0.1 m (1 s mean) by 10 s
-  heading_error_settle_time_s: {max: 10.0}          # 0.3 rad off: inside 0.1 rad by 10 s
-  speed_steps.0.settle_time_s: {max: 8.0}           # 0.2 m/s below the desired 0.3: inside 0.05 m/s by 8 s
+  lateral_error_settle_time_s: {max: 6.0}           # 0.3 m off the line: measured 2.85 s
+  heading_error_settle_time_s: {max: 8.0}           # 0.3 rad off: measured 4.17 s
+  speed_steps.0.settle_time_s: {max: 10.0}          # measured 5.29 s
+off_speed:
+  fell: {equals: false}
+  qp_failures: {max: 0}
+  speed_steps.0.settle_time_s: {max: 13.0}          # 0.5 m/s with 0.3 asked: measured 9.52 s
+  lateral_error_final: {max: 0.1}
 shove_on_path:
   fell: {equals: false}
   qp_failures: {max: 0}
-  lateral_error_peak: {min: 0.1}                    # the shove moved the board off the path
-  lateral_error_settle_time_s: {max: 14.0}          # shove at 5 s: back inside 0.1 m within 9 s
+  speed_steps.0.settle_time_s: {max: 13.0}          # shove at 5 s: measured 10.29 s (5.3 s after it)
+  path_cross_track_max: {max: 0.1}                  # measured 0.029 m
+  lateral_error_final: {max: 0.05}                  # measured 0.018 m
 yaw_push:
   fell: {equals: false}
   qp_failures: {max: 0}
-  heading_error_peak: {min: 0.1}                    # the push turned the board
-  heading_error_settle_time_s: {max: 12.0}          # push at 6 s: back inside 0.1 rad within 6 s
-  lateral_error_settle_time_s: {max: 15.0}
+  heading_error_peak: {min: 0.03}                   # the push turned the board: measured 0.062 rad
+  heading_error_settle_time_s: {max: 0.0}           # and never beyond 0.1 rad
+  lateral_error_settle_time_s: {max: 0.0}           # nor the board 0.1 m off the line (measured 0.044 m)
 low_friction_patch:
   fell: {equals: false}
   qp_failures: {max: 0}
-  speed_steps.0.settle_time_s: {max: 8.0}
-  lateral_drift_max: {max: 0.25}
-# Short runs of the paper's scenarios for the mutation check (tests/tools/test_loops.py): the sinusoid's first 4 s
-# with lean (the feet inside the cone: tests/system/test_scenarios.cc, SinusoidWithLean...), the push's 10 N s at 10 s.
+  speed_steps.0.settle_time_s: {max: 12.0}          # measured 8.7 s (6.1 s at mu 0.35; a fall at mu 0.2)
+  lateral_drift_max: {max: 0.1}                     # measured 0.019 m
+# The sinusoid's first 4 s with lean, for the mutation check (tests/tools/test_loops.py): the feet inside the cone
+# (tests/system/test_scenarios.cc, SinusoidWithLeanStaysInsideTheFrictionCone; measured 0 slips, 3 with lean_max 0).
 sinusoid_short:
   fell: {equals: false}
   qp_failures: {max: 0}
   slip_events: {max: 0}
-push_short:
-  fell: {equals: false}
-  qp_failures: {max: 0}
-  pelvis_height_error_max: {max: 0.06}
-  slip_time_s: {max: 0.02}

@@ -274,15 +274,15 @@ void MetricsAccumulator::FinishLoopErrors() {
     bool LoopErrorSample::*has;
     double LoopErrorSample::*value;
     double band;
-    std::optional<double>*peak, *settle;
+    std::optional<double>*peak, *settle, *final;
   };
   const Track tracks[2] = {
       {&LoopErrorSample::has_heading, &LoopErrorSample::heading, kHeadingBand, &m_.heading_error_peak,
-       &m_.heading_error_settle_time_s},
+       &m_.heading_error_settle_time_s, &m_.heading_error_final},
       {&LoopErrorSample::has_lateral, &LoopErrorSample::lateral, kLateralBand, &m_.lateral_error_peak,
-       &m_.lateral_error_settle_time_s}};
+       &m_.lateral_error_settle_time_s, &m_.lateral_error_final}};
   for (const Track& k : tracks) {
-    double sum = 0.0, peak = 0.0, settle = 0.0;
+    double sum = 0.0, peak = 0.0, settle = 0.0, last = 0.0;
     size_t first = 0;
     int n = 0;
     bool outside = false;
@@ -296,14 +296,15 @@ void MetricsAccumulator::FinishLoopErrors() {
       }
       const double mean = std::fabs(sum / std::max(n, 1));
       peak = std::max(peak, mean);
+      last = mean;
       outside = mean > k.band;
       if (outside) settle = e.time;
     }
-    if (n == 0 && loop_errors_.empty()) continue;
     bool any = false;
     for (const LoopErrorSample& e : loop_errors_) any = any || e.*k.has;
     if (!any) continue;
     *k.peak = peak;
+    *k.final = last;
     if (!outside) *k.settle = settle;
   }
 }
@@ -416,6 +417,8 @@ std::string MetricsAccumulator::ToJson() const {
   field("heading_error_settle_time_s", m_.heading_error_settle_time_s);
   field("lateral_error_peak", m_.lateral_error_peak);
   field("lateral_error_settle_time_s", m_.lateral_error_settle_time_s);
+  field("heading_error_final", m_.heading_error_final);
+  field("lateral_error_final", m_.lateral_error_final);
   o << "  \"loop_error_bands\": {\"heading\": " << kHeadingBand << ", \"lateral\": " << kLateralBand << "},\n";
   o << "  \"variation\": " << (m_.variation_json.empty() ? std::string("null") : m_.variation_json) << ",\n";
   o << "  \"obstacles\": [";

@@ -60,6 +60,7 @@ struct RunMetrics {
   // null when it was outside at the run's end (or at the fall). Null without the error.
   std::optional<double> heading_error_peak, heading_error_settle_time_s;
   std::optional<double> lateral_error_peak, lateral_error_settle_time_s;
+  std::optional<double> heading_error_final, lateral_error_final;  // |mean| over the last second (or before the fall)
   std::string variation_json;  // the run's model variation (JSON object), empty: none
   double goal_time_s = -1;          // < 0: never reached (written as null)
   double goal_distance_min = 1e9;   // m
