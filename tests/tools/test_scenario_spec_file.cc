@@ -157,5 +157,37 @@ TEST(ScenarioSpecFile, ShippedPathSpecsCanBeRidden) {
   }
 }
 
+// The loops' specs: off the reference line, a yaw torque, a patch of lower friction; bad values refused by key.
+TEST(ScenarioSpecFile, DisturbancesAndReferenceLineAreRead) {
+  const ScenarioSpec s = ParseScenarioSpec(R"(
+reference_x: -0.25
+torque_pushes: [[6, 0.25, 0, 0, 20]]
+low_friction: [5, 4, 0.27]
+)", "test.yaml");
+  EXPECT_EQ(s.reference_x, -0.25);
+  EXPECT_EQ(s.torque_push_start_s, 6.0);
+  EXPECT_EQ(s.torque_push_duration_s, 0.25);
+  EXPECT_EQ(s.torque_push[2], 20.0);
+  EXPECT_EQ(s.low_friction_start_s, 5.0);
+  EXPECT_EQ(s.low_friction_duration_s, 4.0);
+  EXPECT_EQ(s.low_friction_mu, 0.27);
+  EXPECT_TRUE(std::isnan(ParseScenarioSpec("speed: 0.3\n", "test.yaml").reference_x));
+  EXPECT_NE(ErrorOf("torque_pushes: [[6, 0.25, 0, 0, 5000]]\n").find("beyond 1000 N m"), std::string::npos);
+  EXPECT_NE(ErrorOf("torque_pushes: [[6, 0, 0, 0, 5]]\n").find("duration"), std::string::npos);
+  EXPECT_NE(ErrorOf("low_friction: [5, 4]\n").find("expected [start s, duration s, mu]"), std::string::npos);
+  EXPECT_NE(ErrorOf("low_friction: [5, 4, 9]\n").find("low_friction"), std::string::npos);
+  EXPECT_NE(ErrorOf("reference_x: far\n").find("reference_x"), std::string::npos);
+}
+
+TEST(ScenarioSpecFile, ShippedLoopSpecsLoad) {
+  for (const char* name : {"off_reference", "off_speed", "shove_on_path", "yaw_push", "low_friction_patch"}) {
+    SCOPED_TRACE(name);
+    ScenarioSpec s = LoadScenarioSpecFile(std::string(CSB_SPEC_DIR) + "/loops/" + name + ".yaml");
+    PreparePath(&s);
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.desired_speed, 0.3);
+  }
+}
+
 }  // namespace
 }  // namespace csb::scenario

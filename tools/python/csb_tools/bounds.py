@@ -55,7 +55,7 @@ def violations(metrics, bounds):
     for key, bound in bounds.items():
         value = lookup(metrics, key)
         if value is None:
-            broken.append(f"{key} null (never measured)")
+            broken.append(f"{key} null (not measured, or never inside its band)")
             continue
         if "equals" in bound and value != bound["equals"]:
             broken.append(f"{key} {value} (must be {bound['equals']})")
