@@ -42,7 +42,10 @@ csb_tools_test(tools.sweep test_sweep NETNS)
 csb_tools_test(tools.sweep_slurm "test_sweep_slurm.SweepThroughSlurmTest.test_the_sweep_went_through_an_array_job_of_four_tasks;test_sweep_slurm.SweepThroughSlurmTest.test_every_run_completed_upright")
 csb_tools_test(tools.sweep_slurm.TablesMatchALocalRun
                test_sweep_slurm.SweepThroughSlurmTest.test_tables_match_a_local_run_of_the_same_runs)
-set_tests_properties(tools.sweep_slurm tools.sweep_slurm.TablesMatchALocalRun PROPERTIES RUN_SERIAL TRUE)
+# A 2-draw randomized campaign through the same single-node Slurm, its campaign.json against a local run's (~30 s).
+csb_tools_test(tools.sweep_slurm.Campaign test_campaign_slurm)
+set_tests_properties(tools.sweep_slurm tools.sweep_slurm.TablesMatchALocalRun tools.sweep_slurm.Campaign
+                     PROPERTIES RUN_SERIAL TRUE)
 # The tables of the Slurm sweep and of the local sweep match because lockstep runs are bit-identical run to run
 # (docs/realtime.md, "Lockstep determinism").
 csb_tools_test(tools.render test_render NETNS)
