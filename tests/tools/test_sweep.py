@@ -69,7 +69,8 @@ class SweepTest(unittest.TestCase):
         self.assertAlmostEqual(float(summary[0]["success_rate"]), successes / 2)
         with open(os.path.join(self.out, "summary.md")) as f:
             markdown = f.read()
-        self.assertRegex(markdown, r"\| stand \|  \|  \|  \|  \| on \| 2 \| %d \|" % successes)
+        # mu, board mass, rolling resistance, speed and slope empty: the scenario's own
+        self.assertRegex(markdown, r"\| stand \|  \|  \|  \|  \|  \| on \| 2 \| %d \|" % successes)
 
     def test_collect_reads_a_changed_run(self):
         copy = os.path.join(self.dir.name, "copy")
