@@ -235,6 +235,15 @@ TEST(SimBridgeProcess, BadStartupInputIsAClearErrorNotACrash) {
                 "sensors.motor_encoder_resolution: missing");
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--config", "/nonexistent/sim.yaml"}, "bad_config_missing"),
                 "/nonexistent/sim.yaml");
+  // A model variation file: missing, an unknown key, a value out of its range, a body the scene lacks.
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--variation", "/nonexistent/v.yaml"}, "bad_variation_missing"),
+                "/nonexistent/v.yaml");
+  const std::string typo = WriteTempFile("variation_typo.yaml", "board_mas: 3\n");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--variation", typo}, "bad_variation_key"), "board_mas: unknown key");
+  const std::string heavy = WriteTempFile("variation_range.yaml", "motor_torque_scale: [1, 1, 1, 1, 1, 1, 1, 1, 1, 2]\n");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--variation", heavy}, "bad_variation_range"), "motor_torque_scale");
+  const std::string body = WriteTempFile("variation_body.yaml", "body_mass_scale: {tail: 1.1}\n");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--variation", body}, "bad_variation_body"), "no robot body 'tail'");
 }
 
 TEST(SimBridgeProcess, ContradictoryOrAbsurdFlagsAreRefused) {
@@ -246,6 +255,9 @@ TEST(SimBridgeProcess, ContradictoryOrAbsurdFlagsAreRefused) {
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--initial-speed", "nan"}, "bad_speed"), "--initial-speed");
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--push", "1,0,10,0,0"}, "bad_push"), "--push");
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--no-such-flag"}, "bad_flag"), "--no-such-flag");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--push-torque", "1,0,0,0,10"}, "bad_push_torque"), "--push-torque");
+  ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--pad-friction-window", "1,2,5"}, "bad_window"),
+                "--pad-friction-window");
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--lockstep-ahead", "7"}, "bad_ahead"), "exceeds the torque delay");
   ExpectRefused(StartAndWait({CSB_SIM_BRIDGE, "--no-noise", "--lockstep-ahead", "1"}, "bad_ahead_no_delay"),
                 "exceeds the torque delay (0 steps)");

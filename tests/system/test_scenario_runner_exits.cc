@@ -72,6 +72,20 @@ TEST(ScenarioRunner, BadFlagsExitTwo) {
   }
 }
 
+// A model variation the runner cannot use is refused before anything runs, naming the file and the key.
+TEST(ScenarioRunner, ABadVariationExitsTwo) {
+  const std::string out = Scratch("variation");
+  const std::string bad = ::testing::TempDir() + "variation_bad_" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(bad) << "pad_friction: 7\n";
+  const Outcome range = RunRunner({"stand", "--variation", bad, "--out", out}, out + ".log");
+  EXPECT_EQ(range.rc, 2) << range.output;
+  EXPECT_NE(range.output.find(bad + ": pad_friction"), std::string::npos) << range.output;
+  EXPECT_EQ(RunRunner({"stand", "--variation", "/nonexistent.yaml", "--out", out}, out + ".log").rc, 2);
+  const Outcome both = RunRunner({"stand", "--variation", bad, "--randomize", "3", "--out", out}, out + ".log");
+  EXPECT_EQ(both.rc, 2) << both.output;
+  EXPECT_FALSE(fs::exists(out + "/metrics.json"));
+}
+
 // A fault proxy that refuses its arguments stops the run at once, named, with its own error: not a 10 s hang
 // ending in "sim_bridge exited with 4".
 TEST(ScenarioRunner, ABadFaultProxyArgumentIsReportedAtOnce) {
