@@ -14,7 +14,8 @@ csb_add_gtest(test_state_snapshot SOURCES test_state_snapshot.cc LIBS csb_sim_br
 csb_add_gtest(test_model_variation SOURCES test_model_variation.cc LIBS csb_sim_bridge
               DEFINES CSB_MODEL_DIR="${CSB_MODEL_DIR}" PREFIX sim_bridge.)
 csb_add_gtest(test_model_variation_file SOURCES test_model_variation_file.cc LIBS csb_sim_bridge
-              DEFINES CSB_MODEL_DIR="${CSB_MODEL_DIR}" PREFIX sim_bridge.)
+              DEFINES CSB_MODEL_DIR="${CSB_MODEL_DIR}"
+                      CSB_VARIATION_DIR="${PROJECT_SOURCE_DIR}/tools/scenario/variations" PREFIX sim_bridge.)
 csb_add_gtest(test_wheel_rolling_resistance SOURCES test_wheel_rolling_resistance.cc LIBS csb_sim_bridge
               DEFINES CSB_MODEL_DIR="${CSB_MODEL_DIR}" PREFIX sim_bridge.)
 

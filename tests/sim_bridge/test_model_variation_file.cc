@@ -175,6 +175,20 @@ TEST(ModelVariationApply, EveryDrawLeavesCassieStandingOnThePads) {
   }
 }
 
+// The held-out examples of tools/scenario/variations/ load and apply.
+TEST(ModelVariationFile, ShippedExamplesLoadAndApply) {
+  for (const char* name : {"pelvis_heavy", "weak_motors", "com_forward", "unknown_delay"}) {
+    SCOPED_TRACE(name);
+    const ModelVariation v = LoadModelVariationFile(std::string(CSB_VARIATION_DIR) + "/" + name + ".yaml");
+    auto sim = Load();
+    ASSERT_TRUE(sim);
+    std::string error;
+    EXPECT_TRUE(sim->ApplyVariation(v, &error)) << error;
+  }
+  EXPECT_EQ(DelayStepsOf(LoadModelVariationFile(std::string(CSB_VARIATION_DIR) + "/unknown_delay.yaml"), 0.0005), 3);
+  EXPECT_THROW(LoadModelVariationFile("/nonexistent/variation.yaml"), ConfigError);
+}
+
 TEST(ModelVariationApply, OutOfRangeScaleIsRefused) {
   auto sim = Load();
   ASSERT_TRUE(sim);
