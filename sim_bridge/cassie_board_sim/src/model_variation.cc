@@ -239,11 +239,17 @@ bool ApplyModelVariation(const ModelVariation& v, mjModel* m, mjData* d, std::st
     }
     if (!TiltGround(v.slope, m, error)) return false;
   }
-  if (!ScaleBodyMasses(v, m, error) || !ShiftPelvisCom(v.pelvis_com_offset, m, error) ||
-      !ScaleMotorTorques(v.motor_torque_scale, m, error) ||
-      !ScaleJointLosses(v.joint_damping_scale, v.joint_friction_scale, m, error) ||
-      !ScaleSprings(v.spring_stiffness_scale, m, error) || !MovePads(v.pad_offset, m, error))
+  // Each part only when it changes something: a scene without the robot (the board alone) takes the others.
+  const ModelVariation none;
+  if (!ScaleBodyMasses(v, m, error)) return false;
+  if (v.pelvis_com_offset != none.pelvis_com_offset && !ShiftPelvisCom(v.pelvis_com_offset, m, error)) return false;
+  if (v.motor_torque_scale != none.motor_torque_scale && !ScaleMotorTorques(v.motor_torque_scale, m, error))
     return false;
+  if ((v.joint_damping_scale != 1.0 || v.joint_friction_scale != 1.0) &&
+      !ScaleJointLosses(v.joint_damping_scale, v.joint_friction_scale, m, error))
+    return false;
+  if (v.spring_stiffness_scale != 1.0 && !ScaleSprings(v.spring_stiffness_scale, m, error)) return false;
+  if (v.pad_offset != 0.0 && !MovePads(v.pad_offset, m, error)) return false;
   if (!CheckLoopVariation(v, error)) return false;
   mj_setConst(m, d);  // the masses, the pads' places and the springs' rest forces enter derived constants
   return true;

@@ -62,7 +62,8 @@ double BoardMass(const mjModel* m);
 // Applies the scene's part of the variation to `m` (and its constants through `d`). False with a reason when a value
 // is out of range (friction in (0, 3], board mass in (0, 50] kg, |slope| <= 0.2 rad, rolling resistance in [0, 0.1],
 // body mass scales in [0.5, 2], |pelvis CoM offset| <= 0.05 m, torque scales in [0.5, 1.5], damping and friction
-// scales in [0.1, 10], spring scale in [0.5, 2], |pad offset| <= 0.02 m) or the scene lacks what it changes.
+// scales in [0.1, 10], spring scale in [0.5, 2], |pad offset| <= 0.02 m) or the scene lacks what it changes (a part
+// left at its default asks nothing of the scene: the board alone takes a variation of its own parts).
 bool ApplyModelVariation(const ModelVariation& v, mjModel* m, mjData* d, std::string* error);
 
 // Sets the sliding friction of the foot-pad contacts (both sides: MuJoCo takes the larger); false when the scene
