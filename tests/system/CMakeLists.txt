@@ -1,9 +1,13 @@
 # System tests (system.*): the scenario runner's figures and exits, whole scenarios, the riding envelope and paths
 # in lockstep simulation, and the controller's tick on the MuJoCo scene.
 
+# The scenarios' bounds, shared with the campaigns (tools/sweep --randomize).
+set(bounds_define CSB_BOUNDS_FILE="${CMAKE_SOURCE_DIR}/tools/scenario/bounds.yaml")
+
 # The report's figures, its pairing of each sample's messages and its directory, on synthetic inputs (no processes).
 csb_add_gtest(test_run_metrics SOURCES test_run_metrics.cc test_sample_collator.cc test_report_directory.cc
-  LIBS csb_scenario yaml-cpp
+  test_scenario_bounds.cc
+  LIBS csb_scenario yaml-cpp DEFINES ${bounds_define}
   PREFIX system.)
 # The runner's exit codes: bad flags, a reused report directory, a failing process (a second or two each).
 csb_add_gtest(test_scenario_runner_exits SOURCES test_scenario_runner_exits.cc LIBS csb_process
@@ -12,14 +16,14 @@ csb_add_gtest(test_scenario_runner_exits SOURCES test_scenario_runner_exits.cc L
   DEPENDS scenario NETNS PREFIX system. PROPERTIES TIMEOUT 120)
 
 csb_add_gtest(test_scenarios SOURCES test_scenarios.cc LIBS csb_process yaml-cpp
-  DEFINES CSB_SCENARIO="$<TARGET_FILE:scenario>" DEPENDS scenario
+  DEFINES CSB_SCENARIO="$<TARGET_FILE:scenario>" ${bounds_define} DEPENDS scenario
   NETNS PREFIX system. FILTER_PREFIX System. PROPERTIES TIMEOUT 900
   CASES StandsOnTheBoardFor20Seconds RecoversFromALateralPush VelocityTrackingFromRest CircleHoldsTheHeading
         SinusoidWithLeanStaysInsideTheFrictionCone SinusoidWithoutLeanExceedsTheFrictionCone
         ObstaclesArePassedWithClearance)
 
 csb_add_gtest(test_riding_envelope SOURCES test_riding_envelope.cc LIBS csb_process yaml-cpp
-  DEFINES CSB_SCENARIO="$<TARGET_FILE:scenario>" DEPENDS scenario
+  DEFINES CSB_SCENARIO="$<TARGET_FILE:scenario>" ${bounds_define} DEPENDS scenario
   NETNS PREFIX system.envelope. FILTER_PREFIX RidingEnvelope. PROPERTIES TIMEOUT 900
   CASES ReachesAndHoldsOneMetrePerSecondFromRest RisesToHalfAMetrePerSecondWithinTenSeconds
         BrakesFromOneToPointThreeWithinEightSeconds FollowsASpeedProfileToRest StopComesToRestAndStays

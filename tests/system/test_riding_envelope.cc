@@ -13,6 +13,8 @@
 
 #include <csb/process/child_process.h>
 
+#include "scenario_bounds.h"
+
 namespace csb {
 namespace {
 
@@ -120,10 +122,7 @@ TEST(RidingEnvelope, StopComesToRestAndStays) {
   ExpectUpright(r, 30.0);
   ASSERT_TRUE(r.metrics);
   ASSERT_EQ(r.metrics["speed_steps"].size(), 2u);
-  const YAML::Node stop = r.metrics["speed_steps"][1];
-  EXPECT_EQ(stop["desired"].as<double>(), 0.0);
-  ASSERT_FALSE(stop["settle_time_s"].IsNull());
-  EXPECT_LE(stop["settle_time_s"].as<double>(), 8.0);
+  ExpectWithinBounds(r.metrics, "stop");  // bounds.yaml, stop: the step to 0 settled within 8 s
 }
 
 // The sinusoid from 1 m/s (the paper rides it at 0.8): with lean, upright and inside the friction cone.

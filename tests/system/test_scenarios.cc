@@ -18,6 +18,8 @@
 
 #include <csb/process/child_process.h>
 
+#include "scenario_bounds.h"
+
 namespace csb {
 namespace {
 
@@ -98,11 +100,10 @@ TEST(System, VelocityTrackingFromRest) {
   ExpectEveryStepAnswered(m);
   EXPECT_NEAR(m["speed_window_start_s"].as<double>(), 20.0, 0.02);  // the window is the run's last 10 s
   // Measured before the riding rewrite / with it (the controller of the next landing): rise 16.5 / 7.7 s,
-  // RMS 0.017 / 0.015 m/s, mean 0.486 / 0.485 m/s, drift 0.075 / 0.104 m.
-  EXPECT_LT(m["rise_time_s"].as<double>(), 20.0);  // reached before the judged window
-  EXPECT_LT(m["speed_rms_error_last_10s"].as<double>(), 0.04);
-  EXPECT_NEAR(m["mean_speed_last_10s"].as<double>(), 0.5, 0.05);
-  EXPECT_LT(m["lateral_drift_max"].as<double>(), 0.25);
+  // RMS 0.017 / 0.015 m/s, mean 0.486 / 0.485 m/s, drift 0.075 / 0.104 m. The bounds (tools/scenario/bounds.yaml,
+  // velocity, also the campaigns'): the rise before the judged window, RMS below 0.04 m/s, the mean within 0.05 of
+  // 0.5 m/s, the drift below 0.25 m.
+  ExpectWithinBounds(m, "velocity");
 }
 
 // Circle (paper Fig. 6): 15 s straight, then theta_d = 0.2 (t - 15) + pi/2.
@@ -112,7 +113,8 @@ TEST(System, CircleHoldsTheHeading) {
   EXPECT_FALSE(m["fell"].as<bool>());
   EXPECT_NEAR(m["time"].as<double>(), 40.0, 0.02);
   ExpectEveryStepAnswered(m);
-  EXPECT_LT(m["heading_rms_error"].as<double>(), 0.08);  // measured 0.039 rad (before the rewrite), 0.025 (with it)
+  // bounds.yaml, circle: heading RMS error below 0.08 rad (measured 0.039 before the rewrite, 0.025 with it)
+  ExpectWithinBounds(m, "circle");
 }
 
 // Sinusoidal path from 0.8 m/s (paper Fig. 8): with lean, Cassie stays up and the feet's friction ratio stays

@@ -49,6 +49,8 @@ set_tests_properties(tools.sweep_slurm tools.sweep_slurm.TablesMatchALocalRun to
 # The tables of the Slurm sweep and of the local sweep match because lockstep runs are bit-identical run to run
 # (docs/realtime.md, "Lockstep determinism").
 csb_tools_test(tools.render test_render NETNS)
+# The scenarios' bounds table (tools/scenario/bounds.yaml) as the campaigns read it.
+csb_tools_test(tools.bounds test_bounds)
 # Randomized campaigns (tools/sweep --randomize): a 6-draw campaign of 2 s velocity runs, two at a time (~40 s).
 csb_tools_test(tools.campaign test_campaign NETNS)
 
