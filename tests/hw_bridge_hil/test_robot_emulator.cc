@@ -118,5 +118,32 @@ TEST_F(RobotEmulatorCycle, AnswersWithTheReadingOfTheTickItselfNotOfTheCycleAhea
   EXPECT_NEAR(sent, at_tick, 1e-6);
 }
 
+// A model variation's gyro bias (robot_emulator --variation) reaches the user PC in the state packet: the same
+// standing robot read with and without it differs by the bias.
+float GyroZSent(const SensorBias& bias) {
+  std::string error;
+  auto sim = CassieBoardSim::Load(CSB_SCENE, &error);
+  EXPECT_TRUE(sim && sim->ResetToStandingPose(&error)) << error;
+  hw_bridge::UdpTransport robot, pc;
+  EXPECT_TRUE(robot.Open({"127.0.0.2", kPcPort, "127.0.0.1", kRobotPort}, &error)) << error;
+  EXPECT_TRUE(pc.Open({"127.0.0.1", kRobotPort, "127.0.0.2", kPcPort}, &error)) << error;
+  EmulatorOptions options;
+  options.noise.enabled = false;
+  options.sensor_bias = bias;
+  RobotEmulator emulator(std::move(sim), std::move(robot), std::nullopt, options);
+  emulator.Cycle(1000000, false, false);
+  std::array<uint8_t, hw_bridge::kRobotDatagramSize> reply{};
+  EXPECT_TRUE(pc.DrainNewest(reply.data(), reply.size()));
+  hw_bridge::CassieOut out;
+  hw_bridge::UnpackCassieOut(reply.data() + hw_bridge::kHeaderSize, &out);
+  return out.vector_nav.angular_velocity[2];
+}
+
+TEST(RobotEmulatorVariation, GyroBiasIsInTheStatePacket) {
+  SensorBias bias;
+  bias.gyro[2] = 0.0087;
+  EXPECT_NEAR(GyroZSent(bias) - GyroZSent(SensorBias{}), 0.0087, 1e-5);
+}
+
 }  // namespace
 }  // namespace csb::robot_emulator
