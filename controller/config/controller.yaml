@@ -58,9 +58,11 @@ ride:
                                 # pad's swing budget
   rotor_acceleration_max: 16    # rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads
                                 # (docs/controller.md, "Limits on the lossy board")
-  sway_anticipation: 0.0        # share of the gait's periodic sway the CoM rides out on the pendulum path that keeps
-                                # the centre of pressure at the feet's centre (0: it follows the feet). Off: with this
-                                # gait, 1.0 and 0.5 fell under 3 ms +- 1 ms of added delay (docs/controller.md)
+  sway_anticipation: 0.5        # share of the gait's periodic sway the CoM rides out on the pendulum path that keeps
+                                # the centre of pressure at the feet's centre (0: it follows the feet). Circle heading
+                                # RMS 0.036 rad at 0.5, 0.052 at 1.0, 0.101 at 0; 1.0 fell with 10 % of states lost
+  sway_fade_horizon_ms: [4.5, 6.0]  # the share fades to 0 between these prediction horizons: at the robot's 3.5 ms
+                                # it steadies the turns, with 3 ms more (6.5 ms) it made the rider fall at 1.0 and 0.5
   stop_speed: 0.03              # m/s: asked for rest and this slow, the gait stops
   stand_brake_speed: 0.1        # m/s: standing on a board rolling faster than this (pushed, or after a ride), or
                                 # without a fresh operator command: brake to stop_speed first

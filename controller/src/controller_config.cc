@@ -69,6 +69,9 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   ride.rotor_amplitude_max = r.AtLeast("ride.rotor_amplitude_max", 0);
   ride.rotor_acceleration_max = r.AtLeast("ride.rotor_acceleration_max", 0.01);
   ride.sway_anticipation = r.Number("ride.sway_anticipation", 0.0, 1.0);
+  const auto fade = r.Numbers<2>("ride.sway_fade_horizon_ms", 0);
+  if (!(fade[1] > fade[0])) r.Fail("ride.sway_fade_horizon_ms", "the second horizon must be beyond the first");
+  ride.sway_fade_horizon_ms[0] = fade[0], ride.sway_fade_horizon_ms[1] = fade[1];
   ride.com_height = c.target.com_height;
   ride.pad_amplitude_max = r.AtLeast("ride.pad_amplitude_max", 0);
   ride.board_yaw_per_rotor = r.AtLeast("ride.board_yaw_per_rotor", 0.01);

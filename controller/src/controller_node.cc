@@ -66,6 +66,7 @@ ControllerNode::ControllerNode(lcm::LCM* lcm, const ControllerConfig& config, in
 void ControllerNode::FollowHorizonWithRateGain() {
   balance_.SetPelvisRateGain(config_.gains.dr * RateGainScale(config_.delay_compensation, predictor_.horizon_s()));
   status_.Set(c_horizon_us_, std::llround(1e6 * predictor_.horizon_s()));
+  ride_.SetPredictionHorizon(predictor_.horizon_s());
 }
 
 void ControllerNode::OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* msg) {

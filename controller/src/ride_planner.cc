@@ -131,6 +131,15 @@ double RidePlanner::Offset(const BoardState& b, double dt, bool active) {
   return offset_;
 }
 
+// The CoM's share of the sway, faded out linearly between the two horizons of sway_fade_horizon_ms: ridden out at
+// the robot's own 3.5 ms (the circle's heading RMS 0.052 rad against 0.101 with the CoM following the feet), it made
+// the rider fall with 3 ms more (at full and at half share), where following the feet rides on.
+double RidePlanner::SwayShare() const {
+  const double h = 1e3 * horizon_s_, lo = s_.sway_fade_horizon_ms[0], hi = s_.sway_fade_horizon_ms[1];
+  const double fade = h <= lo ? 1.0 : (h >= hi ? 0.0 : (hi - h) / (hi - lo));
+  return s_.sway_anticipation * fade;
+}
+
 // The drive gait for a signed thrust command a. The rotor swings by |a| (up to its own limit), and one pad swings in
 // phase with it by 2 a_p: the front pad for forward thrust, the back pad for backward thrust (braking when rolling
 // forward). In the simplified model the swinging pad and the rotor in phase push the board towards that pad
@@ -200,7 +209,7 @@ void RidePlanner::Update(int64_t utime, bool riding, bool command_fresh, const B
   phase_ = std::fmod(phase_ + w * dt, 2.0 * M_PI);
   const Gait gait = ShapeGait(amplitude_, c, b.speed, w);
   sway_.Update(Eigen::Vector2d(b.xd, b.yd), phase_, w, dt);
-  const SwayReference sway = sway_.Reference(s_.com_height, kGravity, s_.sway_anticipation);
+  const SwayReference sway = sway_.Reference(s_.com_height, kGravity, SwayShare());
   ref->sway_offset = sway.offset;
   ref->sway_velocity = sway.velocity;
   ref->sway_acceleration = sway.acceleration;

@@ -133,6 +133,30 @@ TEST_F(RidePlannerTest, TheCoMReferenceRidesOutTheBoardsSway) {
   EXPECT_GT(worst, -0.02);
 }
 
+// Over a long prediction horizon the sway's share fades out: full at the robot's own 3.5 ms, none past the second
+// fade horizon, half-way between them half.
+TEST_F(RidePlannerTest, TheSwayShareFadesOutOverALongPredictionHorizon) {
+  settings_.sway_anticipation = 1.0;
+  const double lo = settings_.sway_fade_horizon_ms[0], hi = settings_.sway_fade_horizon_ms[1];
+  ASSERT_GT(lo, 3.5);
+  double amplitude[3] = {0, 0, 0};
+  const double horizons_ms[3] = {3.5, 0.5 * (lo + hi), hi + 0.5};
+  for (int h = 0; h < 3; ++h) {
+    planner_ = RidePlanner(settings_);
+    planner_.SetPredictionHorizon(1e-3 * horizons_ms[h]);
+    cmd_.speed_loop = true;
+    cmd_.desired_speed = 0.5;
+    for (int k = 0; k < 8000; ++k) {
+      board_.xd = 0.02 * debug_.frequency * std::cos(debug_.phase);
+      Run(kDt);
+      if (k > 6000) amplitude[h] = std::max(amplitude[h], std::fabs(ref_.sway_offset.x()));
+    }
+  }
+  EXPECT_GT(amplitude[0], 0.005);
+  EXPECT_NEAR(amplitude[1], 0.5 * amplitude[0], 0.05 * amplitude[0]);
+  EXPECT_EQ(amplitude[2], 0.0);
+}
+
 TEST_F(RidePlannerTest, WithTheShareAtZeroTheCoMFollowsTheFeet) {
   settings_.sway_anticipation = 0.0;
   planner_ = RidePlanner(settings_);

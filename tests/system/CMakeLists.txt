@@ -22,7 +22,7 @@ csb_add_gtest(test_scenarios SOURCES test_scenarios.cc LIBS csb_process yaml-cpp
         SinusoidWithLeanStaysInsideTheFrictionCone SinusoidWithoutLeanExceedsTheFrictionCone
         ObstaclesArePassedWithClearance)
 # On real wheels (the scenes' rolling resistance, Crr 0.005) the paper's sinusoid, coasted from 0.8 m/s with no
-# drive gait, slows to rest by 16 s (heading RMS 0.43 rad over its 20 s); with the drive gait on it slips at 13 s
+# drive gait, slows to rest by 16 s (heading RMS 0.42 rad over its 20 s); with the drive gait on it slips at 13 s
 # (heading RMS 0.215 rad). Kept at its target and not run (docs/controller.md, "Limits on the lossy board").
 set_tests_properties(system.SinusoidWithLeanStaysInsideTheFrictionCone PROPERTIES DISABLED TRUE)
 
@@ -44,7 +44,7 @@ csb_add_gtest(test_riding_envelope SOURCES test_riding_envelope.cc LIBS csb_proc
 # gait's thrust gives at full command near rest (0.5 m/s in 7.7 s on the flat): uphill the board rolls back, downhill
 # it runs away, upright. Run one by hand:
 # tests/run_in_netns.sh build/tests/system/test_riding_envelope --gtest_filter=RidingEnvelope.<name>
-# The circle at 0.8 m/s on the lossy board falls at 18.2 s: at full command from rest the front foot walks off its
+# The circle at 0.8 m/s on the lossy board falls at 15.6 s: at full command from rest the front foot walks off its
 # pad (docs/controller.md, "Limits on the lossy board").
 set_tests_properties(system.envelope.ReachesAndHoldsOneMetrePerSecondFromRest
                      system.envelope.CircleAtPointEightHoldsTheHeading
@@ -66,15 +66,14 @@ csb_add_gtest(test_real_wheels SOURCES test_real_wheels.cc LIBS csb_process yaml
         HoldsHalfAMetrePerSecondAtTwiceTheRollingResistance)
 # Targets of the lossy board the rider does not meet yet, kept at their targets and reported as not run
 # (docs/controller.md, "Limits on the lossy board", has each measurement and the limit that binds):
-# 0.8 and 1 m/s from rest fall at 17.5 s and 16.9 s (about 0.6 m/s, the front foot walks off its pad's edge after
-# 16 s of the gait at full command); braking 1 -> 0.3 m/s settles in 10.0 s and a stop from 0.8 m/s in 6.9 s (the
-# lateral budget binds the braking gait at speed); one degree up rolls back (-0.18 m/s), one degree down runs away
-# (2.9 m/s): g sin(1 deg) = 0.17 m/s^2 is three times the gait's net thrust; the shove settles in 9.6 s; at Crr 0.01
-# the speed levels off at 0.37 m/s. Run one by hand:
+# 0.8 and 1 m/s from rest fall at 15.6 s (at about 0.55 m/s the front foot has crept to its pad's edge, leaves it and
+# stops the board); braking 1 -> 0.3 m/s settles in 9.1 s (the lateral budget binds the braking gait at speed); one
+# degree up rolls back (-0.14 m/s), one degree down runs away (2.1 m/s): g sin(1 deg) = 0.17 m/s^2 against the
+# gait's 0.093 of gross thrust; after the shove the speed never settles within 0.05 m/s of 0.6; at Crr 0.01 the speed
+# levels off at 0.25 m/s and the rider falls at 27.5 s. Run one by hand:
 # tests/run_in_netns.sh build/tests/system/test_real_wheels --gtest_filter=RealWheels.<name>
 set_tests_properties(system.wheels.HoldsPointEightFromRest system.wheels.HoldsOneMetrePerSecondFromRest
-                     system.wheels.BrakesFromOneToPointThreeWithinSixSeconds
-                     system.wheels.StopsFromPointEightWithinSixSeconds system.wheels.HoldsPointThreeUpOneDegree
+                     system.wheels.BrakesFromOneToPointThreeWithinSixSeconds system.wheels.HoldsPointThreeUpOneDegree
                      system.wheels.HoldsPointFiveDownOneDegree system.wheels.ShoveAlongTheBoardIsTakenOutWithinFiveSeconds
                      system.wheels.HoldsHalfAMetrePerSecondAtTwiceTheRollingResistance
                      PROPERTIES DISABLED TRUE)

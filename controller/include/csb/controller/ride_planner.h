@@ -38,6 +38,8 @@ class RidePlanner {
     cmd_ = command, have_cmd_ = true;
     path_.SetPath(path.x, path.y, path.count, path.closed);
   }
+  // The delay the state is predicted over (actuation + transport, s): the sway's CoM path fades out over long ones.
+  void SetPredictionHorizon(double seconds) { horizon_s_ = seconds; }
   // One control tick at message time utime: fills the gait part of `ref` (heading fields are set by the caller).
   // riding: a board state came for this tick; command_fresh: the last command taken is within the operator timeout
   // (the gate's judgement), else the planner stands. hip_yaw: the measured hip-yaw angles (left, right), for the
@@ -73,6 +75,8 @@ class RidePlanner {
   CycleAverage heading_, heading_d_, lateral_, lateral_d_;
   CycleAverage position_y_;  // the board's world y, for the path frame (lateral_ holds x)
   GaitSway sway_;            // the board's sway at the gait frequency, which the CoM rides out
+  double horizon_s_ = 0.0;   // the controller's prediction horizon, s
+  double SwayShare() const;
   PathFollower path_;
   PathTracking tracking_;
   double speed_ = 0;

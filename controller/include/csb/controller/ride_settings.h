@@ -22,6 +22,7 @@ struct RideSettings {
                                   // derived: swing_budget of the balance budget g * foot_half_length / com_height
                                   // or of the friction budget g * mu, whichever is smaller
   double sway_anticipation;  // share in [0, 1] of the gait's sway the CoM rides out (gait_sway.h); 0: follows the feet
+  double sway_fade_horizon_ms[2] = {0.0, 0.0};  // prediction horizons (ms) over which the sway share fades from full to none
   double com_height;         // m, the balance target's (target.com_height): the pendulum of the sway's CoM path
   double kv;                 // rad per m/s, speed loop
   double ki_speed;           // rad per m, integral of the speed error (0: eq. 19 as printed)
