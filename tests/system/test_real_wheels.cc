@@ -15,35 +15,10 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include <csb/process/child_process.h>
+#include "scenario_run.h"
 
 namespace csb {
 namespace {
-
-struct ScenarioRun {
-  int exit_code = -1;
-  YAML::Node metrics;
-  std::string out;  // the report directory
-};
-
-ScenarioRun RunScenario(const std::string& name, const std::vector<std::string>& extra) {
-  static int count = 0;
-  const std::string out =
-      ::testing::TempDir() + "wheels_" + name + "_" + std::to_string(getpid()) + "_" + std::to_string(count++);
-  std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", out, "--overwrite", "--no-plots", "--no-log",
-                                   "--quiet"};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  process::ChildProcess runner(argv, out + ".log");
-  ScenarioRun run;
-  run.out = out;
-  run.exit_code = runner.Wait(900);
-  if (access((out + "/metrics.json").c_str(), R_OK) == 0) run.metrics = YAML::LoadFile(out + "/metrics.json");
-  if ((run.exit_code != 0 && run.exit_code != 1) || !run.metrics)
-    ADD_FAILURE() << "scenario exited " << run.exit_code << "\n"
-                  << process::ReadFile(out + ".log") << process::ReadFile(out + "/sim_bridge.log")
-                  << process::ReadFile(out + "/controller.log");
-  return run;
-}
 
 void ExpectUprightOnALossyBoard(const ScenarioRun& r, double duration, double crr = 0.005) {
   ASSERT_TRUE(r.metrics);
@@ -59,22 +34,9 @@ void ExpectMeanSpeed(const ScenarioRun& r, double speed, double tolerance) {
   EXPECT_NEAR(r.metrics["mean_speed_last_10s"].as<double>(), speed, tolerance);
 }
 
-// Every desired-speed window of the run settled (inside 0.05 m/s of its command and stayed there) within `seconds`.
-void ExpectEveryStepSettledWithin(const YAML::Node& m, size_t steps, double seconds) {
-  const YAML::Node list = m["speed_steps"];
-  ASSERT_EQ(list.size(), steps);
-  for (const auto& step : list) {
-    ASSERT_FALSE(step["settle_time_s"].IsNull())
-        << "the step to " << step["desired"].as<double>() << " m/s at " << step["start_s"].as<double>()
-        << " s never settled";
-    EXPECT_LE(step["settle_time_s"].as<double>(), seconds)
-        << "the step to " << step["desired"].as<double>() << " m/s at " << step["start_s"].as<double>() << " s";
-  }
-}
-
 // From rest to 90 % of 0.5 m/s within 8 s.
 TEST(RealWheels, RisesFromRestToNinetyPercentOfHalfAMetrePerSecondWithinEightSeconds) {
-  const ScenarioRun r = RunScenario("velocity", {"--speed", "0.5", "--duration", "10", "--seed", "3"});
+  const ScenarioRun r = RunScenario("wheels", "velocity", {"--speed", "0.5", "--duration", "10", "--seed", "3"});
   ExpectUprightOnALossyBoard(r, 10.0);
   ASSERT_FALSE(r.metrics["rise_time_s"].IsNull()) << "never reached 0.45 m/s";
   EXPECT_LE(r.metrics["rise_time_s"].as<double>(), 8.0);
@@ -83,7 +45,7 @@ TEST(RealWheels, RisesFromRestToNinetyPercentOfHalfAMetrePerSecondWithinEightSec
 // Held from rest: the mean of the last 10 s within 3 % of the command.
 void ExpectHeldFromRest(double speed, double duration, const std::string& seed) {
   const ScenarioRun r = RunScenario(
-      "velocity", {"--speed", std::to_string(speed), "--duration", std::to_string(duration), "--seed", seed});
+      "wheels", "velocity", {"--speed", std::to_string(speed), "--duration", std::to_string(duration), "--seed", seed});
   ExpectUprightOnALossyBoard(r, duration);
   ExpectMeanSpeed(r, speed, 0.03 * speed);
 }
@@ -96,7 +58,8 @@ TEST(RealWheels, HoldsOneMetrePerSecondFromRest) { ExpectHeldFromRest(1.0, 40.0,
 // Braking from 1 m/s to 0.3 m/s: settled within 6 s.
 TEST(RealWheels, BrakesFromOneToPointThreeWithinSixSeconds) {
   const ScenarioRun r =
-      RunScenario("velocity", {"--initial-speed", "1.0", "--speed", "0.3", "--duration", "10", "--seed", "8"});
+      RunScenario("wheels", "velocity",
+          {"--initial-speed", "1.0", "--speed", "0.3", "--duration", "10", "--seed", "8"});
   ExpectUprightOnALossyBoard(r, 10.0);
   ExpectEveryStepSettledWithin(r.metrics, 1, 6.0);
 }
@@ -104,21 +67,22 @@ TEST(RealWheels, BrakesFromOneToPointThreeWithinSixSeconds) {
 // A stop from 0.8 m/s: below 0.05 m/s within 6 s, and staying there.
 TEST(RealWheels, StopsFromPointEightWithinSixSeconds) {
   const ScenarioRun r =
-      RunScenario("velocity", {"--initial-speed", "0.8", "--speed", "0", "--duration", "10", "--seed", "9"});
+      RunScenario("wheels", "velocity", {"--initial-speed", "0.8", "--speed", "0", "--duration", "10", "--seed", "9"});
   ExpectUprightOnALossyBoard(r, 10.0);
   ExpectEveryStepSettledWithin(r.metrics, 1, 6.0);
 }
 
 // One degree (0.0175 rad) up at 0.3 m/s and down at 0.5 m/s: the speed held within 0.05 m/s.
 TEST(RealWheels, HoldsPointThreeUpOneDegree) {
-  const ScenarioRun r = RunScenario("incline", {"--slope=0.0175", "--speed", "0.3", "--duration", "30", "--seed", "10"});
+  const ScenarioRun r = RunScenario("wheels", "incline",
+      {"--slope=0.0175", "--speed", "0.3", "--duration", "30", "--seed", "10"});
   ExpectUprightOnALossyBoard(r, 30.0);
   ExpectMeanSpeed(r, 0.3, 0.05);
 }
 
 TEST(RealWheels, HoldsPointFiveDownOneDegree) {
   const ScenarioRun r =
-      RunScenario("incline", {"--slope=-0.0175", "--speed", "0.5", "--duration", "30", "--seed", "11"});
+      RunScenario("wheels", "incline", {"--slope=-0.0175", "--speed", "0.5", "--duration", "30", "--seed", "11"});
   ExpectUprightOnALossyBoard(r, 30.0);
   ExpectMeanSpeed(r, 0.5, 0.05);
 }
@@ -155,7 +119,8 @@ double SettledFrom(const std::string& report, double from, double speed, double 
 
 // A 12 N s shove along the board (120 N for 0.1 s on the pelvis, forward) at 0.6 m/s: back within 0.05 m/s in 5 s.
 TEST(RealWheels, ShoveAlongTheBoardIsTakenOutWithinFiveSeconds) {
-  const ScenarioRun r = RunScenario("velocity", {"--initial-speed", "0.6", "--speed", "0.6", "--push", "10,0.1,120",
+  const ScenarioRun r = RunScenario("wheels", "velocity",
+      {"--initial-speed", "0.6", "--speed", "0.6", "--push", "10,0.1,120",
                                                  "--duration", "20", "--seed", "12"});
   ExpectUprightOnALossyBoard(r, 20.0);
   ASSERT_TRUE(r.metrics);
@@ -168,7 +133,7 @@ TEST(RealWheels, ShoveAlongTheBoardIsTakenOutWithinFiveSeconds) {
 // Twice the default loss (Crr 0.01): 0.5 m/s still held from rest.
 TEST(RealWheels, HoldsHalfAMetrePerSecondAtTwiceTheRollingResistance) {
   const ScenarioRun r = RunScenario(
-      "velocity", {"--speed", "0.5", "--duration", "30", "--rolling-resistance", "0.01", "--seed", "13"});
+      "wheels", "velocity", {"--speed", "0.5", "--duration", "30", "--rolling-resistance", "0.01", "--seed", "13"});
   ExpectUprightOnALossyBoard(r, 30.0, 0.01);
   ExpectMeanSpeed(r, 0.5, 0.03 * 0.5);
 }

@@ -11,55 +11,17 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include <csb/process/child_process.h>
+#include "scenario_run.h"
 
 #include "scenario_bounds.h"
 
 namespace csb {
 namespace {
 
-struct ScenarioRun {
-  int exit_code = -1;
-  YAML::Node metrics;
-};
-
-ScenarioRun RunScenario(const std::string& name, const std::vector<std::string>& extra) {
-  static int count = 0;
-  const std::string out =
-      ::testing::TempDir() + "envelope_" + name + "_" + std::to_string(getpid()) + "_" + std::to_string(count++);
-  std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", out, "--overwrite", "--no-plots", "--no-log",
-                                   "--quiet"};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  process::ChildProcess runner(argv, out + ".log");
-  ScenarioRun run;
-  run.exit_code = runner.Wait(900);
-  if (access((out + "/metrics.json").c_str(), R_OK) == 0) run.metrics = YAML::LoadFile(out + "/metrics.json");
-  // The runner exits 1 after a fall, with the report written: the test judges the fall from the report.
-  if ((run.exit_code != 0 && run.exit_code != 1) || !run.metrics)
-    ADD_FAILURE() << "scenario exited " << run.exit_code << "\n"
-                  << process::ReadFile(out + ".log") << process::ReadFile(out + "/sim_bridge.log")
-                  << process::ReadFile(out + "/controller.log");
-  return run;
-}
-
 double Max(const YAML::Node& list) {
   double m = -1e9;
   for (const auto& v : list) m = std::max(m, v.as<double>());
   return m;
-}
-
-// Every desired-speed window of the run settled (inside 0.05 m/s of its command and stayed there) within
-// `seconds` of its start.
-void ExpectEveryStepSettledWithin(const YAML::Node& m, size_t steps, double seconds) {
-  const YAML::Node list = m["speed_steps"];
-  ASSERT_EQ(list.size(), steps);
-  for (const auto& step : list) {
-    ASSERT_FALSE(step["settle_time_s"].IsNull())
-        << "the step to " << step["desired"].as<double>() << " m/s at " << step["start_s"].as<double>()
-        << " s never settled";
-    EXPECT_LE(step["settle_time_s"].as<double>(), seconds)
-        << "the step to " << step["desired"].as<double>() << " m/s at " << step["start_s"].as<double>() << " s";
-  }
 }
 
 void ExpectUpright(const ScenarioRun& r, double duration) {
@@ -78,21 +40,21 @@ void ExpectHoldsSpeed(const ScenarioRun& r, double speed) {
 // 30 s of the incline scenario at `slope` (rad, positive uphill), asked for `speed`: upright, speed held.
 void ExpectHoldsSpeedOnSlope(const std::string& slope, double speed) {
   const ScenarioRun r =
-      RunScenario("incline", {"--slope=" + slope, "--speed", std::to_string(speed), "--duration", "30"});
+      RunScenario("envelope", "incline", {"--slope=" + slope, "--speed", std::to_string(speed), "--duration", "30"});
   ExpectUpright(r, 30.0);
   ExpectHoldsSpeed(r, speed);
 }
 
 // From rest to 1 m/s: mean within 3 % of the command over the last 10 s of 40, RMS error <= 0.05 m/s.
 TEST(RidingEnvelope, ReachesAndHoldsOneMetrePerSecondFromRest) {
-  const ScenarioRun r = RunScenario("velocity", {"--speed", "1.0", "--duration", "40"});
+  const ScenarioRun r = RunScenario("envelope", "velocity", {"--speed", "1.0", "--duration", "40"});
   ExpectUpright(r, 40.0);
   ExpectHoldsSpeed(r, 1.0);
 }
 
 // Rise to 90 % of 0.5 m/s in at most 10 s.
 TEST(RidingEnvelope, RisesToHalfAMetrePerSecondWithinTenSeconds) {
-  const ScenarioRun r = RunScenario("velocity", {"--speed", "0.5", "--duration", "12"});
+  const ScenarioRun r = RunScenario("envelope", "velocity", {"--speed", "0.5", "--duration", "12"});
   ExpectUpright(r, 12.0);
   ASSERT_TRUE(r.metrics);
   ASSERT_FALSE(r.metrics["rise_time_s"].IsNull());
@@ -102,7 +64,8 @@ TEST(RidingEnvelope, RisesToHalfAMetrePerSecondWithinTenSeconds) {
 
 // Braking from 1 m/s to 0.3 m/s with the backward gait: settled within 0.05 m/s in 8 s.
 TEST(RidingEnvelope, BrakesFromOneToPointThreeWithinEightSeconds) {
-  const ScenarioRun r = RunScenario("velocity", {"--initial-speed", "1.0", "--speed", "0.3", "--duration", "16"});
+  const ScenarioRun r = RunScenario("envelope", "velocity",
+      {"--initial-speed", "1.0", "--speed", "0.3", "--duration", "16"});
   ExpectUpright(r, 16.0);
   ASSERT_TRUE(r.metrics);
   ExpectEveryStepSettledWithin(r.metrics, 1, 8.0);
@@ -110,7 +73,8 @@ TEST(RidingEnvelope, BrakesFromOneToPointThreeWithinEightSeconds) {
 
 // A profile that speeds up, slows down and stops: every step settled within 8 s, at rest at the end.
 TEST(RidingEnvelope, FollowsASpeedProfileToRest) {
-  const ScenarioRun r = RunScenario("velocity", {"--speed-profile", "0:0.3,10:0.8,20:0.4,30:0", "--duration", "40"});
+  const ScenarioRun r = RunScenario("envelope", "velocity",
+      {"--speed-profile", "0:0.3,10:0.8,20:0.4,30:0", "--duration", "40"});
   ExpectUpright(r, 40.0);
   ASSERT_TRUE(r.metrics);
   ExpectEveryStepSettledWithin(r.metrics, 4, 8.0);
@@ -118,7 +82,7 @@ TEST(RidingEnvelope, FollowsASpeedProfileToRest) {
 
 // `stop`: 0.5 m/s, then desired speed 0 at 15 s: at rest (< 0.05 m/s) within 8 s and held there.
 TEST(RidingEnvelope, StopComesToRestAndStays) {
-  const ScenarioRun r = RunScenario("stop", {});
+  const ScenarioRun r = RunScenario("envelope", "stop", {});
   ExpectUpright(r, 30.0);
   ASSERT_TRUE(r.metrics);
   ASSERT_EQ(r.metrics["speed_steps"].size(), 2u);
@@ -127,7 +91,7 @@ TEST(RidingEnvelope, StopComesToRestAndStays) {
 
 // The sinusoid from 1 m/s (the paper rides it at 0.8): with lean, upright and inside the friction cone.
 TEST(RidingEnvelope, SinusoidFromOneMetrePerSecondWithLeanStaysInsideTheCone) {
-  const ScenarioRun r = RunScenario("sinusoid", {"--initial-speed", "1.0", "--speed", "1.0"});
+  const ScenarioRun r = RunScenario("envelope", "sinusoid", {"--initial-speed", "1.0", "--speed", "1.0"});
   ExpectUpright(r, 20.0);
   ASSERT_TRUE(r.metrics);
   EXPECT_LT(Max(r.metrics["friction_ratio_max_true"]), r.metrics["friction_coefficient"].as<double>());
@@ -136,7 +100,7 @@ TEST(RidingEnvelope, SinusoidFromOneMetrePerSecondWithLeanStaysInsideTheCone) {
 
 // ... and without lean the feet reach the cone, before any fall.
 TEST(RidingEnvelope, SinusoidFromOneMetrePerSecondWithoutLeanReachesTheCone) {
-  const ScenarioRun r = RunScenario("sinusoid", {"--initial-speed", "1.0", "--speed", "1.0", "--no-lean"});
+  const ScenarioRun r = RunScenario("envelope", "sinusoid", {"--initial-speed", "1.0", "--speed", "1.0", "--no-lean"});
   ASSERT_TRUE(r.metrics);
   EXPECT_GE(Max(r.metrics["friction_ratio_max_true"]), 0.98 * r.metrics["friction_coefficient"].as<double>());
   ASSERT_FALSE(r.metrics["friction_exceed_time_s"].IsNull());
@@ -149,7 +113,7 @@ TEST(RidingEnvelope, SinusoidFromOneMetrePerSecondWithoutLeanReachesTheCone) {
 
 // The circle at 0.8 m/s: heading RMS error <= 0.1 rad after the turn starts.
 TEST(RidingEnvelope, CircleAtPointEightHoldsTheHeading) {
-  const ScenarioRun r = RunScenario("circle", {"--speed", "0.8"});
+  const ScenarioRun r = RunScenario("envelope", "circle", {"--speed", "0.8"});
   ExpectUpright(r, 40.0);
   ASSERT_TRUE(r.metrics);
   EXPECT_LE(r.metrics["heading_rms_error"].as<double>(), 0.1);
@@ -176,7 +140,8 @@ TEST(RidingEnvelope, BrakesToPointFiveDownAGentleSlope) {
 
 // A 10 N s push on the pelvis (Cassie's lateral, along the board) while riding at 0.5 m/s is ridden out.
 TEST(RidingEnvelope, RidesOutAPushAtHalfAMetrePerSecond) {
-  const ScenarioRun r = RunScenario("velocity", {"--speed", "0.5", "--push", "12,0.1,100", "--duration", "30"});
+  const ScenarioRun r = RunScenario("envelope", "velocity",
+      {"--speed", "0.5", "--push", "12,0.1,100", "--duration", "30"});
   ExpectUpright(r, 30.0);
   ASSERT_TRUE(r.metrics);
   EXPECT_LE(r.metrics["speed_rms_error_last_10s"].as<double>(), 0.05);
