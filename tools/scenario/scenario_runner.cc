@@ -44,15 +44,18 @@ class Operator {
       : lcm_(lcm),
         spec_(spec),
         metrics_(metrics),
-        truth_sub_(lcm, channel::kGroundTruth, [this](const ground_truth_t& t) { OnTruth(t); }),
+        truth_sub_(lcm, channel::kGroundTruth, [this](const ground_truth_t& t) { OnTruth(t); },
+                   kRecordingQueueCapacity),
         status_subs_{{{lcm, "STATUS_sim_bridge", [metrics](const process_status_t& s) { metrics->OnStatus(s); }},
                       {lcm, "STATUS_controller", [metrics](const process_status_t& s) { metrics->OnStatus(s); }},
                       {lcm, "STATUS_estimator", [metrics](const process_status_t& s) { metrics->OnStatus(s); }}}} {
-    // Ground truth has variable-length arrays: decoded with bounded counts.
-    lcm->subscribe(channel::kBoardState, &Operator::OnBoard, this);
-    lcm->subscribe(channel::kControllerDebug, &Operator::OnDebug, this);
-    lcm->subscribe(channel::kMotorCommand, &Operator::OnCommand, this);
-    lcm->subscribe(channel::kRobotState, &Operator::OnRobot, this);
+    // Ground truth has variable-length arrays: decoded with bounded counts. Every sample is recorded, however far
+    // behind the runner falls (kRecordingQueueCapacity).
+    for (lcm::Subscription* s : {lcm->subscribe(channel::kBoardState, &Operator::OnBoard, this),
+                                 lcm->subscribe(channel::kControllerDebug, &Operator::OnDebug, this),
+                                 lcm->subscribe(channel::kMotorCommand, &Operator::OnCommand, this),
+                                 lcm->subscribe(channel::kRobotState, &Operator::OnRobot, this)})
+      if (s != nullptr) s->setQueueCapacity(kRecordingQueueCapacity);
   }
   void PublishFor(double t) {
     const operator_command_t cmd = player_.CommandAt(t);

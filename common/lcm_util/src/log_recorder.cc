@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include <csb/channels.h>
+#include <csb/lcm_util/checked_subscription.h>
 
 namespace csb {
 
@@ -33,6 +34,8 @@ LogRecorder::LogRecorder(lcm::LCM* lcm, lcm_eventlog_t* log, const std::vector<s
     : lcm_(lcm), log_(log), named_(channels.begin(), channels.end()) {
   for (const std::string& c : named_) subscriptions_.push_back(lcm_->subscribe(c, &LogRecorder::OnNamed, this));
   if (!others.empty()) subscriptions_.push_back(lcm_->subscribe(others, &LogRecorder::OnOther, this));
+  for (lcm::Subscription* s : subscriptions_)
+    if (s != nullptr) s->setQueueCapacity(kRecordingQueueCapacity);
 }
 
 LogRecorder::~LogRecorder() {

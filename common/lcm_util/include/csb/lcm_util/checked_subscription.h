@@ -20,6 +20,12 @@ namespace csb {
 
 inline constexpr int kMaxMessageBytes = 4 << 20;
 
+// The receive queue of a subscriber that records a run rather than acts on it. LCM keeps 30 messages per
+// subscription and drops the newest beyond that; a lockstep simulation is paced by the controller's answers, not by
+// a recorder, so a recorder starved of CPU for 15 ms of simulated samples would lose messages. 20000 is ten seconds
+// of 2 kHz samples; the queued messages live in LCM's ring buffer, which grows as needed.
+inline constexpr int kRecordingQueueCapacity = 20000;
+
 namespace lcm_check {
 
 int32_t ReadInt32(const uint8_t* p);  // LCM's big-endian int32
@@ -57,9 +63,11 @@ template <typename Message>
 class CheckedSubscription {
  public:
   using Handler = std::function<void(const Message&)>;
-  CheckedSubscription(lcm::LCM* lcm, const std::string& channel, Handler handler)
+  // `queue_capacity` 0 keeps LCM's default (30 messages); see kRecordingQueueCapacity.
+  CheckedSubscription(lcm::LCM* lcm, const std::string& channel, Handler handler, int queue_capacity = 0)
       : handler_(std::move(handler)) {
-    lcm->subscribe(channel, &CheckedSubscription::OnRaw, this);
+    lcm::Subscription* sub = lcm->subscribe(channel, &CheckedSubscription::OnRaw, this);
+    if (sub != nullptr && queue_capacity > 0) sub->setQueueCapacity(queue_capacity);
   }
   CheckedSubscription(const CheckedSubscription&) = delete;
   CheckedSubscription& operator=(const CheckedSubscription&) = delete;
