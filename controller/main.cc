@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
   app.add_option("--board-wait-ms", board_wait_ms, "longest wall-clock wait of a robot state for the board state "
                  "of its sample (default 1; the scenario runner's lockstep runs: 50)")
       ->check(CLI::Range(0.0, 1000.0));
+  bool bindings = false;
+  app.add_flag("--bindings", bindings, "the feet are held to the pads by bindings: the config's bindings limits in "
+               "place of the friction contact's");
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
   timing.board_wait_us = static_cast<int64_t>(std::llround(board_wait_ms * 1e3));
 
@@ -51,6 +54,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "controller: %s\n", e.what());
     return 2;
   }
+  if (bindings) csb::controller::UseBindings(&config);
   if (!snakeboard_params.empty()) {
     const std::string error = csb::controller::ApplyFittedSnakeboardParameters(snakeboard_params, &config);
     if (!error.empty()) {

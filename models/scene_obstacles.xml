@@ -11,6 +11,7 @@
 <mujoco model="cassie_snakeboard_obstacles">
   <include file="cassie.xml"/>
   <include file="snakeboard.xml"/>
+  <include file="bindings.xml"/>
 
   <visual>
     <headlight ambient="0.4 0.4 0.4" diffuse="0.6 0.6 0.6"/>

@@ -91,6 +91,10 @@ int main(int argc, char** argv) {
   app.add_option("--rolling-resistance", variation.rolling_resistance,
                  "rolling resistance Crr of the wheels, a fraction of each wheel's load (scene: 0.005; 0: lossless)")
       ->check(FiniteIn(0.0, 0.1));
+  app.add_option("--bindings", variation.binding_strength,
+                 "hold the feet to the pads with bindings of this strength, N (they release above it; "
+                 "models/bindings.xml); 0: the paper's friction contact (scene default)")
+      ->check(FiniteIn(0.0, 1e4));
   app.add_option("--slope", variation.slope, "ground slope about world x, rad; positive: uphill along the board's "
                  "initial heading (+y)")
       ->check(FiniteIn(-0.2, 0.2));
@@ -148,6 +152,7 @@ int main(int argc, char** argv) {
       if (app.count("--pad-friction")) merged.pad_friction = variation.pad_friction;
       if (app.count("--board-mass")) merged.board_mass = variation.board_mass;
       if (app.count("--rolling-resistance")) merged.rolling_resistance = variation.rolling_resistance;
+      if (app.count("--bindings")) merged.binding_strength = variation.binding_strength;
       if (app.count("--slope")) merged.slope = variation.slope;
       variation = merged;
     }

@@ -44,6 +44,7 @@ SimLoop::SimLoop(lcm::LCM* lcm, std::unique_ptr<CassieBoardSim> sim, const SimLo
   c_late_ = status_.AddCounter("commands_late");
   c_timeouts_ = status_.AddCounter("command_timeouts");
   c_warnings_ = status_.AddCounter("mujoco_warnings");
+  c_binding_releases_ = status_.AddCounter("binding_releases");
   c_repeated_ = status_.AddCounter("commands_repeated");
   c_lost_answers_ = status_.AddCounter("lockstep_lost_answers");
   c_latency_samples_ = status_.AddCounter("latency_samples");
@@ -224,6 +225,7 @@ void SimLoop::ApplyCommandAndStep() {
   ++seq_;
   status_.Increment(c_steps_);
   status_.Set(c_warnings_, sim_->warning_count());
+  status_.Set(c_binding_releases_, sim_->bindings().releases());
 }
 
 void SimLoop::PublishStatus(bool force) {

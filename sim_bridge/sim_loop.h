@@ -110,6 +110,7 @@ class SimLoop {
   MessagePublisher<ground_truth_t> truth_pub_;
   StatusPublisher status_;
   int c_steps_, c_commands_, c_dropped_, c_stale_, c_resends_, c_overruns_, c_late_, c_timeouts_, c_warnings_;
+  int c_binding_releases_;
   int c_repeated_, c_lost_answers_, c_latency_samples_, c_latency_p50_, c_latency_p90_, c_latency_p99_, c_latency_max_;
   int c_transport_delay_;
 

@@ -91,5 +91,12 @@ ride:
   operator_timeout: 0.5         # s without an operator command: back to standing
   front_pad_leg: left           # the left foot stands on the front pad (models/README.md)
 
+bindings:                       # the feet held to the pads (controller --bindings, with sim_bridge --bindings N):
+                                # these replace the friction contact's limits (docs/controller.md, "Bindings")
+  friction_coefficient: 1.2     # the QP's mu: the binding takes the shear beyond the pads' friction
+  swing_acceleration_max: 0.8   # m/s^2 (ride.swing_budget gives 0.55 with the friction contact)
+  rotor_acceleration_max: 24    # rad/s^2 (16 with the friction contact: the feet's torsional grip)
+  pad_amplitude_max: 0.17       # rad (0.13; 0.17 walked the feet off the pads without bindings)
+
 # Joint-side torque limits used by the controller, motor order (L hip roll, yaw, pitch, knee, foot, R ...).
 torque_limit: [112.5, 112.5, 195.2, 195.2, 45.0, 112.5, 112.5, 195.2, 195.2, 45.0]

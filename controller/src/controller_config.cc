@@ -107,6 +107,12 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   ride.front_pad_left_leg = front == "left";
   if (ride.hip_yaw_limit > kHipYawRange)
     r.Fail("ride.hip_yaw_limit", "exceeds the hip-yaw joint range (" + YamlFile::FormatNumber(kHipYawRange) + " rad)");
+  c.bindings.friction_coefficient = r.AtLeast("bindings.friction_coefficient", 0.05);
+  c.bindings.swing_acceleration_max = r.AtLeast("bindings.swing_acceleration_max", 0.01);
+  c.bindings.rotor_acceleration_max = r.AtLeast("bindings.rotor_acceleration_max", 0.01);
+  c.bindings.pad_amplitude_max = r.AtLeast("bindings.pad_amplitude_max", 0);
+  if (c.bindings.pad_amplitude_max > kHipYawRange)
+    r.Fail("bindings.pad_amplitude_max", "exceeds the hip-yaw joint range");
   c.torque_limit = r.Numbers<kNumMotors>("torque_limit", 0);
   for (int i = 0; i < kNumMotors; ++i)
     if (c.torque_limit[i] > kMotorTorqueLimit[i])
@@ -117,6 +123,13 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
     c.urdf_path = (slash == std::string::npos ? std::string(".") : path.substr(0, slash)) + "/" + c.urdf_path;
   }
   return c;
+}
+
+void UseBindings(ControllerConfig* c) {
+  c->contact.friction_coefficient = c->bindings.friction_coefficient;
+  c->ride.swing_acceleration_max = c->bindings.swing_acceleration_max;
+  c->ride.rotor_acceleration_max = c->bindings.rotor_acceleration_max;
+  c->ride.pad_amplitude_max = c->bindings.pad_amplitude_max;
 }
 
 std::string ApplyFittedSnakeboardParameters(const std::string& path, ControllerConfig* c) {

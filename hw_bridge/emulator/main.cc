@@ -65,9 +65,13 @@ int main(int argc, char** argv) {
   app.add_option("--rolling-resistance", variation.rolling_resistance,
                  "rolling resistance Crr of the wheels, a fraction of each wheel's load (scene: 0.005; 0: lossless)")
       ->check(CLI::Range(0.0, 0.1));
+  app.add_option("--bindings", variation.binding_strength,
+                 "hold the feet to the pads with bindings of this strength, N (they release above it; "
+                 "models/bindings.xml); 0: the paper's friction contact (scene default)")
+      ->check(CLI::Range(0.0, 1e4));
   std::string variation_file;
   app.add_option("--variation", variation_file, "a model variation (YAML, docs/campaigns.md); "
-                 "--rolling-resistance overrides its value")
+                 "--rolling-resistance and --bindings override its values")
       ->check(CLI::ExistingFile);
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
 
@@ -75,6 +79,7 @@ int main(int argc, char** argv) {
     if (!variation_file.empty()) {
       csb::ModelVariation merged = csb::LoadModelVariationFile(variation_file);
       if (app.count("--rolling-resistance")) merged.rolling_resistance = variation.rolling_resistance;
+      if (app.count("--bindings")) merged.binding_strength = variation.binding_strength;
       variation = merged;
     }
     options.noise = csb::LoadSensorNoiseConfig(sensor_config);

@@ -112,3 +112,36 @@ TEST(ControllerConfig, DelayCompensationSwitchAndDelaysAreChecked) {
 
 }  // namespace
 }  // namespace csb::controller
+
+namespace csb::controller {
+namespace {
+
+// --bindings: the bindings section's four limits replace the friction contact's, and nothing else changes.
+TEST(ControllerConfig, BindingsReplaceTheFrictionContactsLimitsOnly) {
+  const ControllerConfig friction = LoadControllerConfig(WriteEdited("bindings", [](YAML::Node&) {}));
+  ControllerConfig bound = friction;
+  UseBindings(&bound);
+  EXPECT_DOUBLE_EQ(bound.contact.friction_coefficient, friction.bindings.friction_coefficient);
+  EXPECT_DOUBLE_EQ(bound.ride.swing_acceleration_max, friction.bindings.swing_acceleration_max);
+  EXPECT_DOUBLE_EQ(bound.ride.rotor_acceleration_max, friction.bindings.rotor_acceleration_max);
+  EXPECT_DOUBLE_EQ(bound.ride.pad_amplitude_max, friction.bindings.pad_amplitude_max);
+  // The shipped bindings ask more than the friction contact in each of them.
+  EXPECT_GT(bound.contact.friction_coefficient, friction.contact.friction_coefficient);
+  EXPECT_GT(bound.ride.swing_acceleration_max, friction.ride.swing_acceleration_max);
+  EXPECT_GT(bound.ride.rotor_acceleration_max, friction.ride.rotor_acceleration_max);
+  EXPECT_GT(bound.ride.pad_amplitude_max, friction.ride.pad_amplitude_max);
+  EXPECT_EQ(bound.contact.normal_force_min, friction.contact.normal_force_min);
+  EXPECT_EQ(bound.ride.kv, friction.ride.kv);
+  EXPECT_EQ(bound.gains.kp_com, friction.gains.kp_com);
+}
+
+TEST(ControllerConfig, BindingsSectionIsRequiredAndChecked) {
+  EXPECT_NE(LoadError(WriteEdited("no_bindings", [](YAML::Node& c) { c.remove("bindings"); })).find("bindings"),
+            std::string::npos);
+  const std::string wide = LoadError(
+      WriteEdited("wide_pad", [](YAML::Node& c) { c["bindings"]["pad_amplitude_max"] = 0.5; }));
+  EXPECT_NE(wide.find("bindings.pad_amplitude_max"), std::string::npos) << wide;
+}
+
+}  // namespace
+}  // namespace csb::controller

@@ -18,6 +18,8 @@ csb_add_gtest(test_model_variation_file SOURCES test_model_variation_file.cc LIB
                       CSB_VARIATION_DIR="${PROJECT_SOURCE_DIR}/tools/scenario/variations" PREFIX sim_bridge.)
 csb_add_gtest(test_wheel_rolling_resistance SOURCES test_wheel_rolling_resistance.cc LIBS csb_sim_bridge
               DEFINES CSB_MODEL_DIR="${CSB_MODEL_DIR}" PREFIX sim_bridge.)
+csb_add_gtest(test_foot_bindings SOURCES test_foot_bindings.cc LIBS csb_sim_bridge
+              DEFINES CSB_MODEL_DIR="${CSB_MODEL_DIR}" PREFIX sim_bridge.)
 
 # The live viewer under a virtual X display (Mesa's software OpenGL), screenshotted with ImageMagick.
 find_program(CSB_XVFB_RUN xvfb-run REQUIRED)

@@ -54,6 +54,10 @@ int main(int argc, char** argv) {
   app.add_option("--rolling-resistance", rolling_resistance, "rolling resistance Crr of the simulated wheels, a "
                  "fraction of each wheel's load (default 0.005; 0: lossless)")
       ->check(CLI::Range(0.0, 0.1));
+  double bindings = -1;
+  app.add_option("--bindings", bindings, "hold the feet to the pads with bindings of this strength, N, and tell the "
+                 "controller (0: the paper's friction contact, the default)")
+      ->check(CLI::Range(0.0, 1e4));
   app.add_flag("--no-lean", no_lean, "do not lean into turns");
   app.add_flag("--no-noise", no_noise, "exact sensors");
   app.add_option("--seed", seed, "sensor noise seed");
@@ -124,6 +128,7 @@ int main(int argc, char** argv) {
   if (mu > 0) spec.friction_coefficient = mu;
   if (board_mass > 0) spec.board_mass = board_mass;
   if (rolling_resistance >= 0) spec.rolling_resistance = rolling_resistance;
+  if (bindings >= 0) spec.bindings = bindings;
   if (no_lean) spec.lean = false;
   if (app.count("--seed")) spec.seed = seed;
   o.noise = !no_noise && spec.noise;

@@ -398,6 +398,7 @@ std::string MetricsAccumulator::ToJson() const {
   field("desired_speed", spec_.desired_speed);
   field("slope", spec_.slope);
   field("rolling_resistance", spec_.rolling_resistance);
+  field("bindings", spec_.bindings);
   field("time", m_.sim_time_s);
   field("wall_time_s", m_.wall_time_s);
   field("realtime_factor", m_.realtime_factor);

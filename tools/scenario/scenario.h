@@ -42,6 +42,9 @@ struct ScenarioSpec {
   // Rolling resistance Crr of the simulated wheels, a fraction of each wheel's load; always passed to sim_bridge.
   // Default: the scenes' own (models/snakeboard.xml), urethane wheels on a smooth floor.
   double rolling_resistance = 0.005;
+  // N: the feet held to the pads by bindings of this strength (models/bindings.xml), the controller told; 0: the
+  // paper's friction contact.
+  double bindings = 0.0;
   double turn_start_s = 15.0;   // circle: straight run before the turn
   double turn_rate = 0.2;       // circle: theta_d = turn_rate (t - turn_start) + pi/2
   double sine_amplitude = 0.8;  // sinusoid: theta_d = A sin(w t) + pi/2

@@ -218,6 +218,8 @@ std::vector<std::string> SimBridgeArgs(const ScenarioSpec& spec, const RunnerOpt
   if (spec.board_mass > 0 && v.board_mass < 0) sim.insert(sim.end(), {"--board-mass", Fmt(spec.board_mass)});
   if (std::isnan(v.rolling_resistance))
     sim.insert(sim.end(), {"--rolling-resistance", Fmt(spec.rolling_resistance)});
+  if (spec.bindings > 0 && std::isnan(v.binding_strength))
+    sim.insert(sim.end(), {"--bindings", Fmt(spec.bindings)});
   if (spec.slope != 0.0) sim.insert(sim.end(), {"--slope", Fmt(spec.slope)});
   if (spec.initial_speed != 0.0) sim.insert(sim.end(), {"--initial-speed", Fmt(spec.initial_speed)});
   if (HasStartPose(spec)) sim.insert(sim.end(), {"--initial-pose", StartPose(spec)});
@@ -267,6 +269,7 @@ std::vector<RunProcess> StartHelpers(const ScenarioSpec& spec, const RunnerOptio
   std::vector<std::string> ctl = {o.build_dir + "/controller/controller", "--lcm-url", o.lcm_url, "--config",
                                   controller_config, "--mode", mode};
   if (faults) ctl.insert(ctl.end(), {"--state-channel-prefix", "FAULT_"});
+  if (spec.bindings > 0) ctl.push_back("--bindings");  // the controller's limits for feet held to the pads
   // Lockstep without a fault proxy loses no board state on purpose: the controller waits long for a late one (over
   // mpudpm LCM's receive thread may hand it over more than 1 ms after its robot state on a loaded machine).
   if (!o.realtime && !faults) ctl.insert(ctl.end(), {"--board-wait-ms", "50"});

@@ -235,7 +235,7 @@ ScenarioSpec FromNode(const YAML::Node& root, const std::string& source) {
   const Reader r(source);
   if (!root.IsDefined() || root.IsNull()) r.Fail(root, "(file)", "empty: a spec is a mapping of keys to values");
   r.OnlyKeys(root, "", {"base", "name", "duration", "scene", "slope", "initial", "speed", "drive", "ride", "heading",
-                        "path", "path_closed", "goal", "obstacles", "lean", "mu", "board_mass", "rolling_resistance", "pushes", "seed",
+                        "path", "path_closed", "goal", "obstacles", "lean", "mu", "board_mass", "rolling_resistance", "bindings", "pushes", "seed",
                         "noise", "reference_x", "torque_pushes", "low_friction"});
   ScenarioSpec s;
   if (root["base"]) {
@@ -269,6 +269,7 @@ ScenarioSpec FromNode(const YAML::Node& root, const std::string& source) {
   if (root["board_mass"]) s.board_mass = r.Number(root["board_mass"], "board_mass", 0.1, 50.0);
   if (root["rolling_resistance"])
     s.rolling_resistance = r.Number(root["rolling_resistance"], "rolling_resistance", 0.0, 0.1);
+  if (root["bindings"]) s.bindings = r.Number(root["bindings"], "bindings", 0.0, 1e4);
   if (root["pushes"]) ReadPushes(r, root["pushes"], &s);
   if (root["torque_pushes"]) ReadTorquePushes(r, root["torque_pushes"], &s);
   if (root["low_friction"]) ReadLowFriction(r, root["low_friction"], &s);

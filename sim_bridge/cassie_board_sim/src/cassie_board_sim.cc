@@ -109,22 +109,24 @@ std::unique_ptr<CassieBoardSim> CassieBoardSim::Load(const std::string& scene_pa
     return nullptr;
   }
   WheelRollingResistance rolling;
-  if (!rolling.Bind(mj.model.get(), error)) {
+  FootBindings bindings;
+  if (!rolling.Bind(mj.model.get(), error) || !bindings.Bind(mj.model.get(), error)) {
     *error = "scene '" + scene_path + "': " + *error;
     return nullptr;
   }
   return std::unique_ptr<CassieBoardSim>(
-      new CassieBoardSim(std::move(mj.model), std::move(mj.data), index, rolling));
+      new CassieBoardSim(std::move(mj.model), std::move(mj.data), index, rolling, bindings));
 }
 
 CassieBoardSim::CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex& index,
-                               const WheelRollingResistance& rolling)
-    : model_(std::move(model)), data_(std::move(data)), index_(index), rolling_(rolling) {
+                               const WheelRollingResistance& rolling, const FootBindings& bindings)
+    : model_(std::move(model)), data_(std::move(data)), index_(index), rolling_(rolling), bindings_(bindings) {
   mj_forward(model_.get(), data_.get());
 }
 
 bool CassieBoardSim::ResetToStandingPose(std::string* error) {
   mj_resetData(model_.get(), data_.get());
+  bindings_.Release(model_.get());  // the stance is solved without the welds
   const int key = mj_name2id(model_.get(), mjOBJ_KEY, "stand");
   if (key >= 0) mj_resetDataKeyframe(model_.get(), data_.get(), key);
   const InitialPoseResult pose = SolveStandingPose(model_.get(), data_.get());
@@ -136,6 +138,7 @@ bool CassieBoardSim::ResetToStandingPose(std::string* error) {
   PlaceStanceAtStartPose();
   TiltStanceOntoSlope();
   mj_forward(model_.get(), data_.get());
+  bindings_.Engage(model_.get(), data_.get());  // the feet held where they stand (when the scene binds them)
   rolling_.Update(model_.get(), data_.get());  // the wheels' friction from the standing loads
   mj_forward(model_.get(), data_.get());       // stands for mj_step1 of the first step
   CaptureFootForces();
@@ -242,6 +245,7 @@ void CassieBoardSim::SetPelvisTorque(double tx, double ty, double tz) {
 void CassieBoardSim::Step() {
   mj_step2(model_.get(), data_.get());
   CaptureFootForces();
+  bindings_.Update(model_.get(), data_.get());  // a binding past its strength breaks before the next solve
   // The wheels' dry friction for the next solve, from the loads of this one (mj_step1 builds the constraints).
   rolling_.Update(model_.get(), data_.get());
   mj_step1(model_.get(), data_.get());

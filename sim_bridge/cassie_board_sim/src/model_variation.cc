@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <random>
 
+#include "csb/cassie_board_sim/foot_bindings.h"
 #include "csb/cassie_board_sim/wheel_rolling_resistance.h"
 
 namespace csb {
@@ -231,6 +232,13 @@ bool ApplyModelVariation(const ModelVariation& v, mjModel* m, mjData* d, std::st
       return false;
     }
     if (!SetSceneRollingResistance(v.rolling_resistance, m, error)) return false;
+  }
+  if (!std::isnan(v.binding_strength)) {
+    if (!std::isfinite(v.binding_strength) || v.binding_strength < 0 || v.binding_strength > 1e4) {
+      *error = "binding strength must be in [0, 10000] N";
+      return false;
+    }
+    if (!SetSceneBindingStrength(v.binding_strength, m, error)) return false;
   }
   if (!std::isnan(v.slope)) {
     if (!std::isfinite(v.slope) || std::fabs(v.slope) > 0.2) {

@@ -16,7 +16,7 @@ const std::set<std::string>& Keys() {
       "seed",         "body_mass_scale", "pelvis_com_offset",  "motor_torque_scale",   "joint_damping_scale",
       "joint_friction_scale", "spring_stiffness_scale", "pad_friction", "board_mass", "pad_offset",
       "rolling_resistance", "gyro_bias", "motor_encoder_offset", "joint_encoder_offset", "transport_delay",
-      "slope"};
+      "slope", "binding_strength"};
   return keys;
 }
 
@@ -60,6 +60,7 @@ std::vector<std::pair<std::string, std::string>> Entries(const ModelVariation& v
   e.emplace_back("pad_offset", G(v.pad_offset));
   if (!std::isnan(v.rolling_resistance)) e.emplace_back("rolling_resistance", G(v.rolling_resistance));
   if (!std::isnan(v.slope)) e.emplace_back("slope", G(v.slope));
+  if (!std::isnan(v.binding_strength)) e.emplace_back("binding_strength", G(v.binding_strength));
   e.emplace_back("gyro_bias", List(v.gyro_bias));
   e.emplace_back("motor_encoder_offset", List(v.motor_encoder_offset));
   e.emplace_back("joint_encoder_offset", List(v.joint_encoder_offset));
@@ -93,6 +94,7 @@ ModelVariation FromFile(const YamlFile& f, uint64_t* seed) {
   if (f.Has("pad_offset")) v.pad_offset = f.Number("pad_offset", -0.02, 0.02);
   if (f.Has("rolling_resistance")) v.rolling_resistance = f.Number("rolling_resistance", 0.0, 0.1);
   if (f.Has("slope")) v.slope = f.Number("slope", -0.2, 0.2);
+  if (f.Has("binding_strength")) v.binding_strength = f.Number("binding_strength", 0.0, 1e4);
   ReadList(f, "gyro_bias", &v.gyro_bias);
   ReadList(f, "motor_encoder_offset", &v.motor_encoder_offset);
   ReadList(f, "joint_encoder_offset", &v.joint_encoder_offset);

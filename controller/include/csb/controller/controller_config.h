@@ -71,6 +71,16 @@ struct DelayCompensationSettings {
   double rate_gain_tuned_delay_ms;
 };
 
+// The limits that change when bindings hold the feet to the pads (sim_bridge --bindings, controller --bindings):
+// the binding carries the shear, pull and moments that the friction contact and the foot's centre of pressure
+// could not, so the QP may ask more tangential force per normal load and the gait may swing and twist harder.
+struct BindingSettings {
+  double friction_coefficient;    // the QP's mu (contact.friction_coefficient) with the binding's shear
+  double swing_acceleration_max;  // m/s^2, the swinging pad's sideways acceleration (ride.swing_budget's product)
+  double rotor_acceleration_max;  // rad/s^2, ride.rotor_acceleration_max
+  double pad_amplitude_max;       // rad, ride.pad_amplitude_max
+};
+
 struct QpSettings {
   int max_iterations;
 };
@@ -84,12 +94,17 @@ struct ControllerConfig {
   QpSettings qp;
   DelayCompensationSettings delay_compensation;
   RideSettings ride;
+  BindingSettings bindings;  // used only with UseBindings
   std::array<double, kNumMotors> torque_limit;  // N m, joint side, motor order (<= the drives' limits)
   std::string urdf_path;                        // reduced model; relative paths resolve against the config file
 };
 
 // Throws std::runtime_error naming the file and the field.
 ControllerConfig LoadControllerConfig(const std::string& path);
+
+// The configuration for feet held to the pads by bindings: the bindings section's values in place of the friction
+// contact's.
+void UseBindings(ControllerConfig* c);
 
 // The simplified model's parameters fitted to the board's real motion (tools/identify writes them as a
 // "snakeboard:" section): of these the controller uses l, the steering geometry of the turn feedforward and the

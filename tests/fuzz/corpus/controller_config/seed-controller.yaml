@@ -68,4 +68,10 @@ ride:
   front_pad_leg: left           # the left foot stands on the front pad (models/README.md)
 
 # Joint-side torque limits used by the controller, motor order (L hip roll, yaw, pitch, knee, foot, R ...).
+bindings:
+  friction_coefficient: 1.2
+  swing_acceleration_max: 0.8
+  rotor_acceleration_max: 24
+  pad_amplitude_max: 0.17
+
 torque_limit: [112.5, 112.5, 195.2, 195.2, 45.0, 112.5, 112.5, 195.2, 195.2, 45.0]

@@ -17,6 +17,7 @@
 #include <csb/robot_output_t.hpp>
 
 #include "csb/cassie_board_sim/model_variation.h"
+#include "csb/cassie_board_sim/foot_bindings.h"
 #include "csb/cassie_board_sim/wheel_rolling_resistance.h"
 
 namespace csb {
@@ -89,9 +90,12 @@ class CassieBoardSim {
     return rolling_.ResistingForces(model_.get());
   }
   mjData* data() { return data_.get(); }
+  // The feet's bindings (engaged by ResetToStandingPose when the scene has a strength above 0).
+  const FootBindings& bindings() const { return bindings_; }
 
  private:
-  CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex& index, const WheelRollingResistance& rolling);
+  CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex& index, const WheelRollingResistance& rolling,
+                 const FootBindings& bindings);
   double PelvisYaw() const;
   double BoardYaw() const;
   void PlaceStanceAtStartPose();
@@ -101,6 +105,7 @@ class CassieBoardSim {
   MjDataPtr data_;
   SimIndex index_;
   WheelRollingResistance rolling_;  // the wheels' dry friction, set from their loads after every solve
+  FootBindings bindings_;           // the feet held to the pads, when the scene's binding_strength is above 0
   int64_t step_count_ = 0;
   double slope_ = 0.0;       // rad, the ground's tilt about world x (ApplyVariation): the stance is tilted with it
   bool has_start_pose_ = false;

@@ -30,6 +30,9 @@ struct ModelVariation {
   // Rolling resistance Crr of the wheels, a fraction of each wheel's load (wheel_rolling_resistance.h). NaN: as in
   // the scene (0.005).
   double rolling_resistance = std::nan("");
+  // N: the feet held to the pads by bindings of this strength (foot_bindings.h); 0: the paper's friction contact.
+  // NaN: as in the scene (0).
+  double binding_strength = std::nan("");
 
   // Robot bodies (the pelvis and everything below it) by name: mass and inertia scaled together. Empty: none.
   std::vector<std::pair<std::string, double>> body_mass_scale;
