@@ -235,8 +235,8 @@ ScenarioSpec FromNode(const YAML::Node& root, const std::string& source) {
   const Reader r(source);
   if (!root.IsDefined() || root.IsNull()) r.Fail(root, "(file)", "empty: a spec is a mapping of keys to values");
   r.OnlyKeys(root, "", {"base", "name", "duration", "scene", "slope", "initial", "speed", "drive", "ride", "heading",
-                        "path", "path_closed", "goal", "obstacles", "lean", "mu", "board_mass", "rolling_resistance", "bindings", "pushes", "seed",
-                        "noise", "reference_x", "torque_pushes", "low_friction"});
+                        "path", "path_closed", "goal", "obstacles", "lean", "mu", "board_mass", "rolling_resistance",
+                        "bindings", "pushes", "seed", "noise", "reference_x", "torque_pushes", "low_friction"});
   ScenarioSpec s;
   if (root["base"]) {
     std::set<std::string> names(ScenarioNames().begin(), ScenarioNames().end());
