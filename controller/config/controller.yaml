@@ -49,6 +49,7 @@ ride:
   frequency: 8.0                # rad/s, w of the drive gait at rest (1.3 Hz): with the rotor at its acceleration
                                 # limit the thrust near rest is 0.056 a_p rotor_acceleration_max, w only sets a_r
   frequency_max: 10.0           # rad/s, w from frequency_full_speed up: thrust grows as w^2 at a given swing
+  brake_frequency_max: 10.0     # rad/s, w at speed while the gait brakes (its thrust against the motion)
   frequency_full_speed: 0.8     # m/s
   amplitude_max: 0.2            # rad, |a|, the speed loop's signed thrust command
   rotor_amplitude_max: 0.2      # rad, pelvis yaw: psi = a_r sin(w t), a_r = min(|a|, this)
@@ -97,6 +98,11 @@ bindings:                       # the feet held to the pads (controller --bindin
   swing_acceleration_max: 0.8   # m/s^2 (ride.swing_budget gives 0.55 with the friction contact)
   rotor_acceleration_max: 24    # rad/s^2 (16 with the friction contact: the feet's torsional grip)
   pad_amplitude_max: 0.17       # rad (0.13; 0.17 walked the feet off the pads without bindings)
+  frequency: 8.0                # rad/s, w at rest: 12 (with 36 rad/s^2) held 0.3 m/s up one degree (0.006 at 8)
+                                # but broke the 600 N bindings on the flat at 2.9 s
+  frequency_max: 16.0           # rad/s, w at speed (10): 10, 12, 14, 16 held 0.78, 0.89, 0.94, 1.00 for 1 m/s
+  brake_frequency_max: 12.0     # rad/s, w at speed while braking: the stop from 0.8 m/s fell at 2.5 s at 16; the
+                                # shove took 9.85 s to be taken out at 10
 
 # Joint-side torque limits used by the controller, motor order (L hip roll, yaw, pitch, knee, foot, R ...).
 torque_limit: [112.5, 112.5, 195.2, 195.2, 45.0, 112.5, 112.5, 195.2, 195.2, 45.0]

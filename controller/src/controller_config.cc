@@ -64,6 +64,7 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   RideSettings& ride = c.ride;
   ride.frequency = r.AtLeast("ride.frequency", 0.1);
   ride.frequency_max = r.AtLeast("ride.frequency_max", ride.frequency);
+  ride.brake_frequency_max = r.AtLeast("ride.brake_frequency_max", ride.frequency);
   ride.frequency_full_speed = r.AtLeast("ride.frequency_full_speed", 0.05);
   ride.amplitude_max = r.AtLeast("ride.amplitude_max", 0);
   ride.rotor_amplitude_max = r.AtLeast("ride.rotor_amplitude_max", 0);
@@ -113,6 +114,9 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   c.bindings.pad_amplitude_max = r.AtLeast("bindings.pad_amplitude_max", 0);
   if (c.bindings.pad_amplitude_max > kHipYawRange)
     r.Fail("bindings.pad_amplitude_max", "exceeds the hip-yaw joint range");
+  c.bindings.frequency = r.AtLeast("bindings.frequency", 0.1);
+  c.bindings.frequency_max = r.AtLeast("bindings.frequency_max", c.bindings.frequency);
+  c.bindings.brake_frequency_max = r.AtLeast("bindings.brake_frequency_max", c.bindings.frequency);
   c.torque_limit = r.Numbers<kNumMotors>("torque_limit", 0);
   for (int i = 0; i < kNumMotors; ++i)
     if (c.torque_limit[i] > kMotorTorqueLimit[i])
@@ -130,6 +134,9 @@ void UseBindings(ControllerConfig* c) {
   c->ride.swing_acceleration_max = c->bindings.swing_acceleration_max;
   c->ride.rotor_acceleration_max = c->bindings.rotor_acceleration_max;
   c->ride.pad_amplitude_max = c->bindings.pad_amplitude_max;
+  c->ride.frequency = c->bindings.frequency;
+  c->ride.frequency_max = c->bindings.frequency_max;
+  c->ride.brake_frequency_max = c->bindings.brake_frequency_max;
 }
 
 std::string ApplyFittedSnakeboardParameters(const std::string& path, ControllerConfig* c) {

@@ -44,7 +44,9 @@ double RidePlanner::SwingBudget(double speed, double c) const {
 // lateral acceleration does not depend on w: at speed, where the swing is limited, the gait goes faster.
 double RidePlanner::Frequency(double speed) const {
   const double ramp = std::min(1.0, std::fabs(speed) / s_.frequency_full_speed);
-  return s_.frequency + (s_.frequency_max - s_.frequency) * ramp;
+  const bool braking = amplitude_ * speed < 0.0;  // a = -kv (v - v_d): thrust against the motion
+  const double top = braking ? std::min(s_.frequency_max, s_.brake_frequency_max) : s_.frequency_max;
+  return s_.frequency + (top - s_.frequency) * ramp;
 }
 
 // The board's heading (unwrapped), its lateral position and their references, each averaged over one period.

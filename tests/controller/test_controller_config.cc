@@ -116,7 +116,7 @@ TEST(ControllerConfig, DelayCompensationSwitchAndDelaysAreChecked) {
 namespace csb::controller {
 namespace {
 
-// --bindings: the bindings section's four limits replace the friction contact's, and nothing else changes.
+// --bindings: the bindings section's limits replace the friction contact's, and nothing else changes.
 TEST(ControllerConfig, BindingsReplaceTheFrictionContactsLimitsOnly) {
   const ControllerConfig friction = LoadControllerConfig(WriteEdited("bindings", [](YAML::Node&) {}));
   ControllerConfig bound = friction;
@@ -125,11 +125,15 @@ TEST(ControllerConfig, BindingsReplaceTheFrictionContactsLimitsOnly) {
   EXPECT_DOUBLE_EQ(bound.ride.swing_acceleration_max, friction.bindings.swing_acceleration_max);
   EXPECT_DOUBLE_EQ(bound.ride.rotor_acceleration_max, friction.bindings.rotor_acceleration_max);
   EXPECT_DOUBLE_EQ(bound.ride.pad_amplitude_max, friction.bindings.pad_amplitude_max);
+  EXPECT_DOUBLE_EQ(bound.ride.frequency, friction.bindings.frequency);
+  EXPECT_DOUBLE_EQ(bound.ride.frequency_max, friction.bindings.frequency_max);
+  EXPECT_DOUBLE_EQ(bound.ride.brake_frequency_max, friction.bindings.brake_frequency_max);
   // The shipped bindings ask more than the friction contact in each of them.
   EXPECT_GT(bound.contact.friction_coefficient, friction.contact.friction_coefficient);
   EXPECT_GT(bound.ride.swing_acceleration_max, friction.ride.swing_acceleration_max);
   EXPECT_GT(bound.ride.rotor_acceleration_max, friction.ride.rotor_acceleration_max);
   EXPECT_GT(bound.ride.pad_amplitude_max, friction.ride.pad_amplitude_max);
+  EXPECT_GT(bound.ride.frequency_max, friction.ride.frequency_max);
   EXPECT_EQ(bound.contact.normal_force_min, friction.contact.normal_force_min);
   EXPECT_EQ(bound.ride.kv, friction.ride.kv);
   EXPECT_EQ(bound.gains.kp_com, friction.gains.kp_com);

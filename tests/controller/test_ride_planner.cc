@@ -375,3 +375,33 @@ TEST_F(RidePlannerTest, AskedForRestAndAtRestTheGaitStops) {
 
 }  // namespace
 }  // namespace csb::controller
+
+namespace csb::controller {
+namespace {
+
+// With bindings the gait goes faster at speed (frequency_max), but while it brakes no faster than
+// brake_frequency_max: a fast braking gait at speed made the rider fall.
+TEST_F(RidePlannerTest, BrakingGaitGoesNoFasterThanItsOwnLimit) {
+  ControllerConfig config = LoadControllerConfig(CSB_CONTROLLER_CONFIG);
+  UseBindings(&config);
+  settings_ = config.ride;
+  ASSERT_LT(settings_.brake_frequency_max, settings_.frequency_max);
+  planner_ = RidePlanner(settings_);
+  cmd_.speed_loop = true;
+  cmd_.desired_speed = 1.5;  // below the command: thrust along the motion
+  board_.speed = board_.yd = 1.0;
+  Run(3.0);
+  EXPECT_GT(debug_.amplitude, 0.0);
+  EXPECT_NEAR(debug_.frequency, settings_.frequency_max, 1e-9);
+  cmd_.desired_speed = 0.3;  // above it: the amplitude slews through zero (2 s) to brake
+  Run(3.0);
+  EXPECT_LT(debug_.amplitude, 0.0);
+  EXPECT_NEAR(debug_.frequency, settings_.brake_frequency_max, 1e-9);
+  board_.speed = board_.yd = -1.0;  // riding backwards, the same thrust drives
+  Run(0.1);
+  EXPECT_LT(debug_.amplitude, 0.0);
+  EXPECT_NEAR(debug_.frequency, settings_.frequency_max, 1e-9);
+}
+
+}  // namespace
+}  // namespace csb::controller

@@ -30,14 +30,15 @@ std::unique_ptr<CassieBoardSim> Standing(double strength) {
   return sim;
 }
 
-// Largest violation of the bindings' weld rows as MuJoCo computes it (efc_pos), and how many rows there are.
-double WeldViolation(const CassieBoardSim& sim, int* rows) {
+// Largest violation of the bindings' rows as MuJoCo computes it (efc_pos), and how many rows there are.
+double BindingViolation(const CassieBoardSim& sim, int* rows) {
   const mjModel* m = sim.model();
   const mjData* d = const_cast<CassieBoardSim&>(sim).data();
   double worst = 0;
   *rows = 0;
   for (int r = 0; r < d->nefc; ++r) {
-    if (d->efc_type[r] != mjCNSTR_EQUALITY || m->eq_type[d->efc_id[r]] != mjEQ_WELD) continue;
+    const char* name = mj_id2name(m, mjOBJ_EQUALITY, d->efc_id[r]);
+    if (d->efc_type[r] != mjCNSTR_EQUALITY || !name || std::string(name).rfind("binding_", 0) != 0) continue;
     ++*rows;
     worst = std::fmax(worst, std::fabs(d->efc_pos[r]));
   }
@@ -65,12 +66,12 @@ TEST(FootBindings, EngageWhereTheFeetStandAndAreOffByDefault) {
   EXPECT_TRUE(bound->bindings().engaged(0) && bound->bindings().engaged(1));
   EXPECT_DOUBLE_EQ(bound->bindings().strength(), 600);
   int rows = 0;
-  EXPECT_LT(WeldViolation(*bound, &rows), 1e-9);
-  EXPECT_EQ(rows, 12);  // two welds of six rows
+  EXPECT_LT(BindingViolation(*bound, &rows), 1e-9);
+  EXPECT_EQ(rows, 12);  // four points of three rows
   auto free = Standing(std::nan(""));  // the scene's own strength, 0
   ASSERT_TRUE(free);
   EXPECT_FALSE(free->bindings().engaged(0) || free->bindings().engaged(1));
-  WeldViolation(*free, &rows);
+  BindingViolation(*free, &rows);
   EXPECT_EQ(rows, 0);
 }
 
@@ -85,7 +86,7 @@ TEST(FootBindings, HoldTheFeetOnThePadsAgainstAPullThatLiftsThemOffWithout) {
   EXPECT_GT(LeftFootAbovePad(*free) - h0, 0.05);
   EXPECT_LT(std::fabs(LeftFootAbovePad(*bound) - h0), 0.005);
   EXPECT_EQ(bound->bindings().releases(), 0);
-  EXPECT_GT(bound->bindings().peak_force(), 20.0);  // the welds carried the board's weight at least
+  EXPECT_GT(bound->bindings().peak_force(), 20.0);  // the bindings carried the board's weight at least
 }
 
 TEST(FootBindings, BreakForGoodAboveTheirStrength) {
@@ -96,8 +97,7 @@ TEST(FootBindings, BreakForGoodAboveTheirStrength) {
   EXPECT_EQ(weak->bindings().releases(), 2);
   EXPECT_FALSE(weak->bindings().engaged(0) || weak->bindings().engaged(1));
   EXPECT_GT(LeftFootAbovePad(*weak) - h0, 0.05);
-  EXPECT_TRUE(weak->bindings().peak_force() > 30.0 || weak->bindings().peak_torque() > 30.0 * FootBindings::kLeverArm)
-      << weak->bindings().peak_force() << " N, " << weak->bindings().peak_torque() << " N m";
+  EXPECT_GT(weak->bindings().peak_force(), 15.0);  // past half the strength at a point
 }
 
 TEST(FootBindings, StrengthOutOfRangeIsRefused) {

@@ -3,6 +3,10 @@
 // up and down, a shove along the board, a board twice as lossy. Each case runs the real `scenario` runner (sim_bridge
 // in lockstep with sensor noise, the real estimator, the controller) in its own network namespace, on seeds other
 // than the tuning runs' 1, and judges its metrics.json.
+//
+// Built twice: test_real_wheels with the paper's friction contact, and test_real_wheels_bound, the second
+// configuration, with the feet held to the pads by bindings of CSB_BINDING_STRENGTH newtons and the controller told
+// (scenario --bindings N).
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,14 +21,32 @@
 
 #include "scenario_run.h"
 
+#ifndef CSB_BINDING_STRENGTH
+#define CSB_BINDING_STRENGTH 0
+#endif
+
 namespace csb {
 namespace {
+
+constexpr int kBindingStrength = CSB_BINDING_STRENGTH;  // N per foot; 0: the friction contact
+
+// A run of the configuration under test.
+ScenarioRun RunOnBoard(const std::string& name, std::vector<std::string> flags) {
+  if (kBindingStrength > 0) flags.insert(flags.end(), {"--bindings", std::to_string(kBindingStrength)});
+  return RunScenario(kBindingStrength > 0 ? "bindings" : "wheels", name, flags);
+}
 
 void ExpectUprightOnALossyBoard(const ScenarioRun& r, double duration, double crr = 0.005) {
   ASSERT_TRUE(r.metrics);
   EXPECT_FALSE(r.metrics["fell"].as<bool>()) << "fell at " << r.metrics["fall_time_s"].as<std::string>() << " s";
   EXPECT_NEAR(r.metrics["time"].as<double>(), duration, 0.02);
   EXPECT_DOUBLE_EQ(r.metrics["rolling_resistance"].as<double>(), crr);
+  EXPECT_DOUBLE_EQ(r.metrics["bindings"].as<double>(), kBindingStrength);
+  if (kBindingStrength > 0) {
+    const YAML::Node releases = r.metrics["process_counters"]["sim_bridge"]["binding_releases"];
+    ASSERT_TRUE(releases.IsDefined()) << "sim_bridge reports no binding_releases";
+    EXPECT_EQ(releases.as<int>(), 0) << "a binding broke";
+  }
 }
 
 // The mean of the last 10 s within `tolerance` (m/s) of `speed`.
@@ -36,7 +58,7 @@ void ExpectMeanSpeed(const ScenarioRun& r, double speed, double tolerance) {
 
 // From rest to 90 % of 0.5 m/s within 8 s.
 TEST(RealWheels, RisesFromRestToNinetyPercentOfHalfAMetrePerSecondWithinEightSeconds) {
-  const ScenarioRun r = RunScenario("wheels", "velocity", {"--speed", "0.5", "--duration", "10", "--seed", "3"});
+  const ScenarioRun r = RunOnBoard("velocity", {"--speed", "0.5", "--duration", "10", "--seed", "3"});
   ExpectUprightOnALossyBoard(r, 10.0);
   ASSERT_FALSE(r.metrics["rise_time_s"].IsNull()) << "never reached 0.45 m/s";
   EXPECT_LE(r.metrics["rise_time_s"].as<double>(), 8.0);
@@ -44,8 +66,8 @@ TEST(RealWheels, RisesFromRestToNinetyPercentOfHalfAMetrePerSecondWithinEightSec
 
 // Held from rest: the mean of the last 10 s within 3 % of the command.
 void ExpectHeldFromRest(double speed, double duration, const std::string& seed) {
-  const ScenarioRun r = RunScenario(
-      "wheels", "velocity", {"--speed", std::to_string(speed), "--duration", std::to_string(duration), "--seed", seed});
+  const ScenarioRun r = RunOnBoard(
+      "velocity", {"--speed", std::to_string(speed), "--duration", std::to_string(duration), "--seed", seed});
   ExpectUprightOnALossyBoard(r, duration);
   ExpectMeanSpeed(r, speed, 0.03 * speed);
 }
@@ -58,7 +80,7 @@ TEST(RealWheels, HoldsOneMetrePerSecondFromRest) { ExpectHeldFromRest(1.0, 40.0,
 // Braking from 1 m/s to 0.3 m/s: settled within 6 s.
 TEST(RealWheels, BrakesFromOneToPointThreeWithinSixSeconds) {
   const ScenarioRun r =
-      RunScenario("wheels", "velocity",
+      RunOnBoard("velocity",
           {"--initial-speed", "1.0", "--speed", "0.3", "--duration", "10", "--seed", "8"});
   ExpectUprightOnALossyBoard(r, 10.0);
   ExpectEveryStepSettledWithin(r.metrics, 1, 6.0);
@@ -67,14 +89,14 @@ TEST(RealWheels, BrakesFromOneToPointThreeWithinSixSeconds) {
 // A stop from 0.8 m/s: below 0.05 m/s within 6 s, and staying there.
 TEST(RealWheels, StopsFromPointEightWithinSixSeconds) {
   const ScenarioRun r =
-      RunScenario("wheels", "velocity", {"--initial-speed", "0.8", "--speed", "0", "--duration", "10", "--seed", "9"});
+      RunOnBoard("velocity", {"--initial-speed", "0.8", "--speed", "0", "--duration", "10", "--seed", "9"});
   ExpectUprightOnALossyBoard(r, 10.0);
   ExpectEveryStepSettledWithin(r.metrics, 1, 6.0);
 }
 
 // One degree (0.0175 rad) up at 0.3 m/s and down at 0.5 m/s: the speed held within 0.05 m/s.
 TEST(RealWheels, HoldsPointThreeUpOneDegree) {
-  const ScenarioRun r = RunScenario("wheels", "incline",
+  const ScenarioRun r = RunOnBoard("incline",
       {"--slope=0.0175", "--speed", "0.3", "--duration", "30", "--seed", "10"});
   ExpectUprightOnALossyBoard(r, 30.0);
   ExpectMeanSpeed(r, 0.3, 0.05);
@@ -82,7 +104,7 @@ TEST(RealWheels, HoldsPointThreeUpOneDegree) {
 
 TEST(RealWheels, HoldsPointFiveDownOneDegree) {
   const ScenarioRun r =
-      RunScenario("wheels", "incline", {"--slope=-0.0175", "--speed", "0.5", "--duration", "30", "--seed", "11"});
+      RunOnBoard("incline", {"--slope=-0.0175", "--speed", "0.5", "--duration", "30", "--seed", "11"});
   ExpectUprightOnALossyBoard(r, 30.0);
   ExpectMeanSpeed(r, 0.5, 0.05);
 }
@@ -119,7 +141,7 @@ double SettledFrom(const std::string& report, double from, double speed, double 
 
 // A 12 N s shove along the board (120 N for 0.1 s on the pelvis, forward) at 0.6 m/s: back within 0.05 m/s in 5 s.
 TEST(RealWheels, ShoveAlongTheBoardIsTakenOutWithinFiveSeconds) {
-  const ScenarioRun r = RunScenario("wheels", "velocity",
+  const ScenarioRun r = RunOnBoard("velocity",
       {"--initial-speed", "0.6", "--speed", "0.6", "--push", "10,0.1,120",
                                                  "--duration", "20", "--seed", "12"});
   ExpectUprightOnALossyBoard(r, 20.0);
@@ -132,8 +154,8 @@ TEST(RealWheels, ShoveAlongTheBoardIsTakenOutWithinFiveSeconds) {
 
 // Twice the default loss (Crr 0.01): 0.5 m/s still held from rest.
 TEST(RealWheels, HoldsHalfAMetrePerSecondAtTwiceTheRollingResistance) {
-  const ScenarioRun r = RunScenario(
-      "wheels", "velocity", {"--speed", "0.5", "--duration", "30", "--rolling-resistance", "0.01", "--seed", "13"});
+  const ScenarioRun r =
+      RunOnBoard("velocity", {"--speed", "0.5", "--duration", "30", "--rolling-resistance", "0.01", "--seed", "13"});
   ExpectUprightOnALossyBoard(r, 30.0, 0.01);
   ExpectMeanSpeed(r, 0.5, 0.03 * 0.5);
 }

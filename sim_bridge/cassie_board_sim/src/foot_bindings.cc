@@ -1,15 +1,15 @@
 #include "csb/cassie_board_sim/foot_bindings.h"
 
 #include <cmath>
-#include <cstdio>
 
 namespace csb {
 namespace {
 
-constexpr const char* kWeldNames[FootBindings::kNumBindings] = {"binding_front", "binding_back"};
+using Names = std::array<std::array<const char*, FootBindings::kPointsPerFoot>, FootBindings::kNumFeet>;
+constexpr Names kConnectNames = {{{"binding_front_toe", "binding_front_heel"}, {"binding_back_toe", "binding_back_heel"}}};
+constexpr Names kSiteNames = {{{"left_toe_point", "left_heel_point"}, {"right_toe_point", "right_heel_point"}}};
 constexpr char kNumericName[] = "binding_strength";
 constexpr double kMaxStrength = 1e4;  // N
-static_assert(mjNEQDATA == 11, "the weld data layout of MuJoCo 2.2.2: anchor, relative pose, torque scale");
 
 int NumericAddress(const mjModel* m) {
   const int id = mj_name2id(m, mjOBJ_NUMERIC, kNumericName);
@@ -37,24 +37,29 @@ bool SetSceneBindingStrength(double newtons, mjModel* m, std::string* error) {
 bool FootBindings::Bind(const mjModel* m, std::string* error) {
   bound_ = false;
   int found = 0;
-  for (int i = 0; i < kNumBindings; ++i) {
-    eq_[i] = mj_name2id(m, mjOBJ_EQUALITY, kWeldNames[i]);
-    if (eq_[i] >= 0) ++found;
-  }
+  for (int f = 0; f < kNumFeet; ++f)
+    for (int p = 0; p < kPointsPerFoot; ++p) {
+      eq_[f][p] = mj_name2id(m, mjOBJ_EQUALITY, kConnectNames[f][p]);
+      site_[f][p] = mj_name2id(m, mjOBJ_SITE, kSiteNames[f][p]);
+      found += eq_[f][p] >= 0;
+    }
   numeric_adr_ = NumericAddress(m);
   if (found == 0 && numeric_adr_ < 0) return true;  // a scene without bindings
-  if (found != kNumBindings || numeric_adr_ < 0) {
-    *error = "scene: bindings need the welds 'binding_front' and 'binding_back' and the numeric 'binding_strength'";
+  if (found != kNumFeet * kPointsPerFoot || numeric_adr_ < 0) {
+    *error = "scene: bindings need the connects binding_{front,back}_{toe,heel} and the numeric 'binding_strength'";
     return false;
   }
-  for (int i = 0; i < kNumBindings; ++i) {
-    if (m->eq_type[eq_[i]] != mjEQ_WELD) {
-      *error = std::string("scene: equality '") + kWeldNames[i] + "' must be a weld";
-      return false;
+  for (int f = 0; f < kNumFeet; ++f)
+    for (int p = 0; p < kPointsPerFoot; ++p) {
+      const int e = eq_[f][p], s = site_[f][p];
+      if (m->eq_type[e] != mjEQ_CONNECT || s < 0 || m->site_bodyid[s] != m->eq_obj2id[e]) {
+        *error = std::string("scene: '") + kConnectNames[f][p] + "' must connect its pad to the body of site '" +
+                 kSiteNames[f][p] + "'";
+        return false;
+      }
     }
-  }
-  const double s = m->numeric_data[numeric_adr_];
-  if (!std::isfinite(s) || s < 0 || s > kMaxStrength) {
+  const double strength = m->numeric_data[numeric_adr_];
+  if (!std::isfinite(strength) || strength < 0 || strength > kMaxStrength) {
     *error = "scene: binding_strength must be in [0, 10000] N";
     return false;
   }
@@ -63,68 +68,62 @@ bool FootBindings::Bind(const mjModel* m, std::string* error) {
 }
 
 void FootBindings::Engage(mjModel* m, const mjData* d) {
+  Release(m);
   releases_ = 0;
-  peak_force_ = peak_torque_ = 0.0;
+  peak_force_ = 0.0;
   over_steps_.fill(0);
-  engaged_.fill(false);
   strength_ = 0.0;
   if (!bound_) return;
   strength_ = m->numeric_data[numeric_adr_];
-  for (int i = 0; i < kNumBindings; ++i) {
-    const int e = eq_[i];
-    m->eq_active[e] = 0;
-    if (strength_ <= 0.0) continue;
-    // MuJoCo 2.2.2's weld data: the anchor in body2's frame (0..2), body2's pose in body1's frame (position 3..5,
-    // orientation 6..9), the torque scale (10). Anchored at the foot's origin, with the present pose, the binding
-    // holds the foot where it stands.
-    const int b1 = m->eq_obj1id[e], b2 = m->eq_obj2id[e];
-    mjtNum* data = m->eq_data + mjNEQDATA * e;
-    mju_zero3(data);
-    mjtNum rel[3];
-    mju_sub3(rel, d->xpos + 3 * b2, d->xpos + 3 * b1);
-    mju_mulMatTVec(data + 3, d->xmat + 9 * b1, rel, 3, 3);
-    mjtNum inv1[4];
-    mju_negQuat(inv1, d->xquat + 4 * b1);
-    mju_mulQuat(data + 6, inv1, d->xquat + 4 * b2);
-    m->eq_active[e] = 1;
-    engaged_[i] = true;
+  if (strength_ <= 0.0) return;
+  for (int f = 0; f < kNumFeet; ++f) {
+    for (int p = 0; p < kPointsPerFoot; ++p) {
+      // A connect's data: the anchor in body1's frame (0..2), the same point in body2's frame (3..5). The point is
+      // the foot's contact site, in the pad's frame where it stands now.
+      const int e = eq_[f][p], s = site_[f][p], pad = m->eq_obj1id[e];
+      mjtNum* data = m->eq_data + mjNEQDATA * e;
+      mjtNum rel[3];
+      mju_sub3(rel, d->site_xpos + 3 * s, d->xpos + 3 * pad);
+      mju_mulMatTVec(data, d->xmat + 9 * pad, rel, 3, 3);
+      mju_copy3(data + 3, m->site_pos + 3 * s);
+      m->eq_active[e] = 1;
+    }
+    engaged_[f] = true;
   }
 }
 
 void FootBindings::Release(mjModel* m) {
   engaged_.fill(false);
-  if (bound_)
-    for (const int e : eq_) m->eq_active[e] = 0;
+  if (!bound_) return;
+  for (const auto& foot : eq_)
+    for (const int e : foot) m->eq_active[e] = 0;
+}
+
+int FootBindings::FirstRow(const mjData* d, int eq) {
+  for (int r = 0; r < d->nefc; ++r)
+    if (d->efc_type[r] == mjCNSTR_EQUALITY && d->efc_id[r] == eq) return r;
+  return -1;
 }
 
 void FootBindings::Update(mjModel* m, const mjData* d) {
   if (!bound_ || strength_ <= 0.0) return;
-  for (int i = 0; i < kNumBindings; ++i) {
-    if (!engaged_[i]) continue;
-    int first = -1;
-    for (int r = 0; r < d->nefc; ++r)
-      if (d->efc_type[r] == mjCNSTR_EQUALITY && d->efc_id[r] == eq_[i]) {
-        first = r;
-        break;
-      }
-    if (first < 0 || first + 6 > d->nefc) continue;
-    // A weld's six consecutive rows: the position error (force, N), then the orientation error, whose Jacobian is
-    // half the angular one (torque = efc_force / 2, N m).
-    double force2 = 0.0, torque2 = 0.0;
-    const double torque_scale = m->eq_data[mjNEQDATA * eq_[i] + 10];  // 0: a point binding, no moment rows
-    for (int k = 0; k < 3; ++k) {
-      force2 += d->efc_force[first + k] * d->efc_force[first + k];
-      const double t = 0.5 * torque_scale * d->efc_force[first + 3 + k];
-      torque2 += t * t;
+  for (int f = 0; f < kNumFeet; ++f) {
+    if (!engaged_[f]) continue;
+    bool over = false;
+    for (int p = 0; p < kPointsPerFoot; ++p) {
+      const int first = FirstRow(d, eq_[f][p]);
+      if (first < 0 || first + 3 > d->nefc) continue;
+      // A connect's three rows are the point's position error in the world frame: their forces are the force (N).
+      const double force = std::sqrt(d->efc_force[first] * d->efc_force[first] +
+                                     d->efc_force[first + 1] * d->efc_force[first + 1] +
+                                     d->efc_force[first + 2] * d->efc_force[first + 2]);
+      peak_force_ = std::fmax(peak_force_, force);
+      over = over || force > 0.5 * strength_;
     }
-    const double force = std::sqrt(force2), torque = std::sqrt(torque2);
-    peak_force_ = std::fmax(peak_force_, force);
-    peak_torque_ = std::fmax(peak_torque_, torque);
-    const bool over = force > strength_ || torque > strength_ * kLeverArm;
-    over_steps_[i] = over ? over_steps_[i] + 1 : 0;
-    if (over_steps_[i] >= kBreakSteps) {
-      m->eq_active[eq_[i]] = 0;
-      engaged_[i] = false;
+    over_steps_[f] = over ? over_steps_[f] + 1 : 0;
+    if (over_steps_[f] >= kBreakSteps) {
+      for (const int e : eq_[f]) m->eq_active[e] = 0;
+      engaged_[f] = false;
       ++releases_;
     }
   }

@@ -72,13 +72,16 @@ struct DelayCompensationSettings {
 };
 
 // The limits that change when bindings hold the feet to the pads (sim_bridge --bindings, controller --bindings):
-// the binding carries the shear, pull and moments that the friction contact and the foot's centre of pressure
-// could not, so the QP may ask more tangential force per normal load and the gait may swing and twist harder.
+// the binding carries the shear and pull that the friction contact could not, so the QP may ask more tangential
+// force per normal load and the gait may swing harder and faster.
 struct BindingSettings {
   double friction_coefficient;    // the QP's mu (contact.friction_coefficient) with the binding's shear
   double swing_acceleration_max;  // m/s^2, the swinging pad's sideways acceleration (ride.swing_budget's product)
   double rotor_acceleration_max;  // rad/s^2, ride.rotor_acceleration_max
   double pad_amplitude_max;       // rad, ride.pad_amplitude_max
+  double frequency;               // rad/s, ride.frequency: the gait's w at rest
+  double frequency_max;           // rad/s, ride.frequency_max: the gait's w at speed
+  double brake_frequency_max;     // rad/s, ride.brake_frequency_max: w at speed while braking
 };
 
 struct QpSettings {

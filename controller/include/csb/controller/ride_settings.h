@@ -6,6 +6,9 @@ namespace csb::controller {
 struct RideSettings {
   double frequency;          // w at rest, rad/s
   double frequency_max;      // w at and above frequency_full_speed, rad/s: thrust grows as w^2 at a given swing
+  // w at and above frequency_full_speed while the gait brakes (its thrust against the motion), rad/s: a fast
+  // braking gait at speed made the rider fall where a slower one did not.
+  double brake_frequency_max;
   double frequency_full_speed;  // m/s, |v| from which w = frequency_max (linear in |v| below)
   double amplitude_max;      // rad, |a|, the speed loop's thrust command
   double rotor_amplitude_max;  // rad, pelvis-yaw (rotor) amplitude

@@ -73,5 +73,8 @@ bindings:
   swing_acceleration_max: 0.8
   rotor_acceleration_max: 24
   pad_amplitude_max: 0.17
+  frequency: 8.0
+  frequency_max: 16.0
+  brake_frequency_max: 12.0
 
 torque_limit: [112.5, 112.5, 195.2, 195.2, 45.0, 112.5, 112.5, 195.2, 195.2, 45.0]

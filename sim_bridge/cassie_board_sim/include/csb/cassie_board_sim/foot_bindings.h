@@ -1,14 +1,14 @@
-// Bindings that hold each foot to its pad, as human snakeboards have: a point binding at the foot's origin (MuJoCo
-// weld with torquescale 0, models/bindings.xml), engaged at the standing pose, that transmits any force up to a
-// stated strength and breaks (stays released) when the force it carries exceeds it for kBreakSteps steps in a row.
-// The scene carries the two welds inactive and the strength as the custom numeric `binding_strength` (N; 0: no
-// bindings, the paper's friction contact).
+// Bindings that hold each foot to its pad, as human snakeboards have. A foot's binding holds its toe and heel points
+// (the foot's two contact points) to the pad with two ball-joint constraints (MuJoCo connects, models/bindings.xml),
+// engaged at the standing pose where the points stand: they neither slide on the pad nor lift from it. It transmits
+// any force up to a stated strength and breaks for good when one of its points carries more than half of it for
+// kBreakSteps steps in a row. The scene carries the constraints inactive and the strength as the custom numeric
+// `binding_strength` (N per foot; 0: no bindings, the paper's friction contact).
 //
-// With bindings the foot's toe and heel contacts with the pad still carry the compression and the moments; the
-// binding carries what friction could not: pull, and shear beyond mu times the load. Why a point and not a full
-// weld: the full weld also took the moments the balance controller's point-contact model leaves to the feet, and
-// with the controller's first torques the rider fell in 65 ms. A weld given a torquescale above 0 in the scene is
-// also held to a torque strength, the force strength times kLeverArm.
+// Why points and not a weld of the whole foot: the contact model of the balance controller is the two points of
+// each foot, and a binding of those points only changes their cone (pull, and shear beyond mu times the load). A
+// full weld also held the moments the point-contact model leaves free, and the rider fell in 65 ms; one point at the
+// foot's origin let the foot pivot about it until toe and heel left the pad.
 #pragma once
 
 #include <array>
@@ -21,44 +21,47 @@ namespace csb {
 
 class FootBindings {
  public:
-  static constexpr int kNumBindings = 2;       // front pad - left foot, back pad - right foot
-  static constexpr double kLeverArm = 0.08;    // m: torque strength = force strength x this
-  static constexpr int kBreakSteps = 10;       // 5 ms at 2 kHz: a solver transient does not break a binding
+  static constexpr int kNumFeet = 2;          // front pad - left foot, back pad - right foot
+  static constexpr int kPointsPerFoot = 2;    // toe, heel
+  static constexpr int kBreakSteps = 10;      // 5 ms at 2 kHz: a solver transient does not break a binding
 
-  // Finds the welds `binding_front` and `binding_back` and the numeric `binding_strength`. A scene with neither
-  // binds to nothing (never engages); one with a weld but no strength, or a strength out of [0, 1e4], is an error.
+  // Finds the four connects (binding_{front,back}_{toe,heel}), the foot points they hold (sites
+  // {left,right}_{toe,heel}_point) and the numeric `binding_strength`. A scene with none of them binds to nothing
+  // (never engages); one with some missing, or a strength out of [0, 1e4], is an error.
   bool Bind(const mjModel* m, std::string* error);
 
-  // With a strength > 0: sets each weld's reference to the present pose of the foot on its pad (mj_forward must
-  // have run on `d`) and activates it. With strength 0 deactivates them. Resets the release counts.
+  // With a strength > 0: anchors each connect at its foot point where it stands now (mj_forward must have run on
+  // `d`) and activates it. With strength 0 leaves them inactive. Resets the release count and the peak.
   void Engage(mjModel* m, const mjData* d);
 
-  // Deactivates both welds (a reset: the stance is solved free of them).
+  // Deactivates every binding (a reset: the stance is solved free of them).
   void Release(mjModel* m);
 
-  // After a step (mj_step2): the force and torque each engaged binding carried in that solve; a binding past its
-  // strength for kBreakSteps steps is released. No allocation.
+  // After a step (mj_step2): the force each engaged point carried in that solve; a foot whose point is past half
+  // the strength for kBreakSteps steps is released. No allocation.
   void Update(mjModel* m, const mjData* d);
 
-  bool engaged(int i) const { return engaged_[i]; }
+  bool engaged(int foot) const { return engaged_[foot]; }
   double strength() const { return strength_; }
-  int64_t releases() const { return releases_; }
-  // Largest force (N) and torque (N m) any binding carried since Engage.
-  double peak_force() const { return peak_force_; }
-  double peak_torque() const { return peak_torque_; }
+  int64_t releases() const { return releases_; }  // feet released since Engage
+  double peak_force() const { return peak_force_; }  // N, the largest force one point carried since Engage
 
  private:
+  // The rows of constraint `eq` in the last solve, or -1.
+  static int FirstRow(const mjData* d, int eq);
+
   bool bound_ = false;
   int numeric_adr_ = -1;
-  std::array<int, kNumBindings> eq_{-1, -1};
-  std::array<bool, kNumBindings> engaged_{};
-  std::array<int, kNumBindings> over_steps_{};
+  std::array<std::array<int, kPointsPerFoot>, kNumFeet> eq_{};
+  std::array<std::array<int, kPointsPerFoot>, kNumFeet> site_{};
+  std::array<bool, kNumFeet> engaged_{};
+  std::array<int, kNumFeet> over_steps_{};
   double strength_ = 0.0;
   int64_t releases_ = 0;
-  double peak_force_ = 0.0, peak_torque_ = 0.0;
+  double peak_force_ = 0.0;
 };
 
-// The scene's binding strength (custom numeric `binding_strength`, N); NaN when the scene has none.
+// The scene's binding strength (custom numeric `binding_strength`, N per foot); NaN when the scene has none.
 double SceneBindingStrength(const mjModel* m);
 
 // Writes the strength into the scene's numeric; false with a reason when the scene has no bindings.
