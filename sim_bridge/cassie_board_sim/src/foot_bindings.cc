@@ -99,33 +99,30 @@ void FootBindings::Release(mjModel* m) {
     for (const int e : foot) m->eq_active[e] = 0;
 }
 
-int FootBindings::FirstRow(const mjData* d, int eq) {
-  for (int r = 0; r < d->nefc; ++r)
-    if (d->efc_type[r] == mjCNSTR_EQUALITY && d->efc_id[r] == eq) return r;
-  return -1;
-}
-
 void FootBindings::Update(mjModel* m, const mjData* d) {
   if (!bound_ || strength_ <= 0.0) return;
+  // One pass over the solve's rows: a connect's three rows are consecutive, its point's position error in the world
+  // frame, and their forces are the force the point carried (N).
+  std::array<bool, kNumFeet> over{};
+  for (int r = 0; r + 2 < d->nefc; ++r) {
+    if (d->efc_type[r] != mjCNSTR_EQUALITY) continue;
+    for (int f = 0; f < kNumFeet; ++f) {
+      if (!engaged_[f] || (d->efc_id[r] != eq_[f][0] && d->efc_id[r] != eq_[f][1])) continue;
+      const double force = std::sqrt(d->efc_force[r] * d->efc_force[r] + d->efc_force[r + 1] * d->efc_force[r + 1] +
+                                     d->efc_force[r + 2] * d->efc_force[r + 2]);
+      peak_force_ = std::fmax(peak_force_, force);
+      over[f] = over[f] || force > 0.5 * strength_;
+      r += 2;
+      break;
+    }
+  }
   for (int f = 0; f < kNumFeet; ++f) {
     if (!engaged_[f]) continue;
-    bool over = false;
-    for (int p = 0; p < kPointsPerFoot; ++p) {
-      const int first = FirstRow(d, eq_[f][p]);
-      if (first < 0 || first + 3 > d->nefc) continue;
-      // A connect's three rows are the point's position error in the world frame: their forces are the force (N).
-      const double force = std::sqrt(d->efc_force[first] * d->efc_force[first] +
-                                     d->efc_force[first + 1] * d->efc_force[first + 1] +
-                                     d->efc_force[first + 2] * d->efc_force[first + 2]);
-      peak_force_ = std::fmax(peak_force_, force);
-      over = over || force > 0.5 * strength_;
-    }
-    over_steps_[f] = over ? over_steps_[f] + 1 : 0;
-    if (over_steps_[f] >= kBreakSteps) {
-      for (const int e : eq_[f]) m->eq_active[e] = 0;
-      engaged_[f] = false;
-      ++releases_;
-    }
+    over_steps_[f] = over[f] ? over_steps_[f] + 1 : 0;
+    if (over_steps_[f] < kBreakSteps) continue;
+    for (const int e : eq_[f]) m->eq_active[e] = 0;
+    engaged_[f] = false;
+    ++releases_;
   }
 }
 

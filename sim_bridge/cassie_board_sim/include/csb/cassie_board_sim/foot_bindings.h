@@ -47,9 +47,6 @@ class FootBindings {
   double peak_force() const { return peak_force_; }  // N, the largest force one point carried since Engage
 
  private:
-  // The rows of constraint `eq` in the last solve, or -1.
-  static int FirstRow(const mjData* d, int eq);
-
   bool bound_ = false;
   int numeric_adr_ = -1;
   std::array<std::array<int, kPointsPerFoot>, kNumFeet> eq_{};
