@@ -31,6 +31,8 @@ obstacles: [[-0.1, 2.5, 0.2], [0.1, 5.5, 0.2]]
 lean: false
 mu: 0.6
 board_mass: 4.0
+rolling_resistance: 0.008
+bindings: 600
 pushes: [[10, 0.1, 5, 100, 0]]
 seed: 7
 noise: false
@@ -50,11 +52,19 @@ noise: false
   EXPECT_FALSE(s.lean);
   EXPECT_EQ(s.friction_coefficient, 0.6);
   EXPECT_EQ(s.board_mass, 4.0);
+  EXPECT_EQ(s.rolling_resistance, 0.008);
+  EXPECT_EQ(s.bindings, 600);
   EXPECT_EQ(s.push_start_s, 10);
   EXPECT_EQ(s.push_force_x, 5);
   EXPECT_EQ(s.push_force_y, 100);
   EXPECT_EQ(s.seed, 7u);
   EXPECT_FALSE(s.noise);
+}
+
+TEST(ScenarioSpecFile, BindingsDefaultToTheFrictionContactAndAreBounded) {
+  EXPECT_EQ(ParseScenarioSpec("name: plain\n", "test.yaml").bindings, 0.0);
+  EXPECT_NE(ErrorOf("bindings: -5\n").find("bindings"), std::string::npos);
+  EXPECT_NE(ErrorOf("bindings: 1e9\n").find("bindings"), std::string::npos);
 }
 
 TEST(ScenarioSpecFile, HeadingLawAndWaypoints) {

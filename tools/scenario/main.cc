@@ -156,6 +156,8 @@ int main(int argc, char** argv) {
     o.has_variation = true;
     o.variation_seed = randomize;
   }
+  // Bindings a variation file sets are the run's bindings: the controller is told and the report says so.
+  if (!std::isnan(o.variation.binding_strength)) spec.bindings = o.variation.binding_strength;
   o.record_log = !no_log;
   if (no_plots) o.plot_script.clear();
 

@@ -126,7 +126,7 @@ CassieBoardSim::CassieBoardSim(MjModelPtr model, MjDataPtr data, const SimIndex&
 
 bool CassieBoardSim::ResetToStandingPose(std::string* error) {
   mj_resetData(model_.get(), data_.get());
-  bindings_.Release(model_.get());  // the stance is solved without the welds
+  bindings_.Release(model_.get());  // the stance is solved free of the bindings
   const int key = mj_name2id(model_.get(), mjOBJ_KEY, "stand");
   if (key >= 0) mj_resetDataKeyframe(model_.get(), data_.get(), key);
   const InitialPoseResult pose = SolveStandingPose(model_.get(), data_.get());
