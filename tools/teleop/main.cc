@@ -52,7 +52,8 @@ class Teleop {
  public:
   Teleop(lcm::LCM* lcm, csb::teleop::TeleopLimits limits) : lcm_(lcm), state_(limits) {
     lcm_->subscribe(csb::channel::kBoardState, &Teleop::OnBoard, this);
-    lcm_->subscribe(std::string(csb::channel::kStatusPrefix) + ".*", &Teleop::OnStatus, this);
+    for (const char* process : csb::channel::kStackProcesses)  // by name: heard from the first one (channels.h)
+      lcm_->subscribe(std::string(csb::channel::kStatusPrefix) + process, &Teleop::OnStatus, this);
   }
 
   int Run() {

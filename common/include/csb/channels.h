@@ -12,6 +12,11 @@ inline constexpr char kOperatorCommand[] = "OPERATOR_COMMAND";   // operator_com
 inline constexpr char kControllerDebug[] = "CONTROLLER_DEBUG";   // controller_debug_t, controller
 inline constexpr char kGroundTruth[] = "SIM_GROUND_TRUTH";       // ground_truth_t, sim_bridge only
 inline constexpr char kStatusPrefix[] = "STATUS_";               // process_status_t, "STATUS_<process>"
+// The processes of the stack that publish a heartbeat, kStatusPrefix + name. Over mpudpm a subscriber to a channel
+// by name listens on its port at once; one by regex learns a channel's port from the channel map the publishers
+// broadcast on request and every 5 s, and may hear nothing of it for seconds: heartbeats are subscribed by name.
+inline constexpr const char* kStackProcesses[] = {"sim_bridge", "hw_bridge",  "estimator",
+                                                  "controller", "operator", "fault_proxy"};
 
 // LCM URL of the stack's default: multicast that never leaves the host (ttl=0), over mpudpm, which spreads the
 // channels over ports 7667-8166 so that each process wakes only for the channels it subscribes to (udpm sends

@@ -11,8 +11,7 @@ std::vector<std::string> StackChannels() {
   std::vector<std::string> channels = {channel::kRobotOutput,     channel::kBoardSensors,   channel::kMotorCommand,
                                        channel::kRobotState,      channel::kBoardState,     channel::kOperatorCommand,
                                        channel::kControllerDebug, channel::kGroundTruth};
-  for (const char* process : {"sim_bridge", "hw_bridge", "estimator", "controller", "operator", "fault_proxy"})
-    channels.push_back(std::string(channel::kStatusPrefix) + process);
+  for (const char* process : channel::kStackProcesses) channels.push_back(std::string(channel::kStatusPrefix) + process);
   return channels;
 }
 

@@ -9,6 +9,8 @@ OPERATOR_COMMAND = "OPERATOR_COMMAND"   # operator_command_t, tools
 CONTROLLER_DEBUG = "CONTROLLER_DEBUG"   # controller_debug_t, controller
 GROUND_TRUTH = "SIM_GROUND_TRUTH"       # ground_truth_t, sim_bridge only
 STATUS_PREFIX = "STATUS_"               # process_status_t, "STATUS_<process>"
+# The processes that publish a heartbeat, STATUS_PREFIX + name (subscribed by name: channels.h says why).
+STACK_PROCESSES = ("sim_bridge", "hw_bridge", "estimator", "controller", "operator", "fault_proxy")
 
 # LCM URL of the stack's default: multicast that never leaves the host (ttl=0), with the channels spread over
 # ports 7667-8166 (mpudpm: each process wakes only for its own channels).
