@@ -2,36 +2,26 @@
 
 #include <cmath>
 
+#include <csb/mujoco/scene_numeric.h>
+
 namespace csb {
 namespace {
 
 using Names = std::array<std::array<const char*, FootBindings::kPointsPerFoot>, FootBindings::kNumFeet>;
-constexpr Names kConnectNames = {{{"binding_front_toe", "binding_front_heel"}, {"binding_back_toe", "binding_back_heel"}}};
+constexpr Names kConnectNames = {
+    {{"binding_front_toe", "binding_front_heel"}, {"binding_back_toe", "binding_back_heel"}}};
 constexpr Names kSiteNames = {{{"left_toe_point", "left_heel_point"}, {"right_toe_point", "right_heel_point"}}};
 constexpr char kNumericName[] = "binding_strength";
 constexpr double kMaxStrength = 1e4;  // N
 
-int NumericAddress(const mjModel* m) {
-  const int id = mj_name2id(m, mjOBJ_NUMERIC, kNumericName);
-  if (id < 0 || m->numeric_size[id] < 1) return -1;
-  return m->numeric_adr[id];
-}
-
 }  // namespace
 
-double SceneBindingStrength(const mjModel* m) {
-  const int adr = NumericAddress(m);
-  return adr < 0 ? std::nan("") : m->numeric_data[adr];
-}
+double SceneBindingStrength(const mjModel* m) { return SceneNumeric(m, kNumericName); }
 
 bool SetSceneBindingStrength(double newtons, mjModel* m, std::string* error) {
-  const int adr = NumericAddress(m);
-  if (adr < 0) {
-    *error = "scene has no bindings (custom numeric 'binding_strength', models/bindings.xml)";
-    return false;
-  }
-  m->numeric_data[adr] = newtons;
-  return true;
+  if (SetSceneNumeric(m, kNumericName, newtons)) return true;
+  *error = "scene has no bindings (custom numeric 'binding_strength', models/bindings.xml)";
+  return false;
 }
 
 bool FootBindings::Bind(const mjModel* m, std::string* error) {
@@ -43,7 +33,7 @@ bool FootBindings::Bind(const mjModel* m, std::string* error) {
       site_[f][p] = mj_name2id(m, mjOBJ_SITE, kSiteNames[f][p]);
       found += eq_[f][p] >= 0;
     }
-  numeric_adr_ = NumericAddress(m);
+  numeric_adr_ = SceneNumericAddress(m, kNumericName);
   if (found == 0 && numeric_adr_ < 0) return true;  // a scene without bindings
   if (found != kNumFeet * kPointsPerFoot || numeric_adr_ < 0) {
     *error = "scene: bindings need the connects binding_{front,back}_{toe,heel} and the numeric 'binding_strength'";

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <csb/mujoco/scene_numeric.h>
+
 namespace csb {
 namespace {
 
@@ -9,27 +11,14 @@ const char* const kWheelNames[WheelRollingResistance::kNumWheels] = {"wheel_back
                                                                      "wheel_front_left", "wheel_front_right"};
 constexpr char kNumericName[] = "rolling_resistance";
 
-int NumericAddress(const mjModel* m) {
-  const int id = mj_name2id(m, mjOBJ_NUMERIC, kNumericName);
-  if (id < 0 || m->numeric_size[id] < 1) return -1;
-  return m->numeric_adr[id];
-}
-
 }  // namespace
 
-double SceneRollingResistance(const mjModel* m) {
-  const int adr = NumericAddress(m);
-  return adr < 0 ? std::nan("") : m->numeric_data[adr];
-}
+double SceneRollingResistance(const mjModel* m) { return SceneNumeric(m, kNumericName); }
 
 bool SetSceneRollingResistance(double crr, mjModel* m, std::string* error) {
-  const int adr = NumericAddress(m);
-  if (adr < 0) {
-    *error = "scene has no custom numeric 'rolling_resistance' (models/snakeboard.xml)";
-    return false;
-  }
-  m->numeric_data[adr] = crr;
-  return true;
+  if (SetSceneNumeric(m, kNumericName, crr)) return true;
+  *error = "scene has no custom numeric 'rolling_resistance' (models/snakeboard.xml)";
+  return false;
 }
 
 bool WheelRollingResistance::Bind(const mjModel* m, std::string* error) {
@@ -49,7 +38,7 @@ bool WheelRollingResistance::Bind(const mjModel* m, std::string* error) {
     dof_[w] = m->jnt_dofadr[j];
     radius_[w] = m->geom_size[3 * g];
   }
-  numeric_adr_ = NumericAddress(m);
+  numeric_adr_ = SceneNumericAddress(m, kNumericName);
   if (numeric_adr_ < 0) {
     *error = "scene: the board has wheels but no custom numeric 'rolling_resistance'";
     return false;
