@@ -9,10 +9,7 @@
 // (scenario --bindings N).
 #include <unistd.h>
 
-#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,6 +17,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "scenario_run.h"
+#include "timeseries_csv.h"
 
 #ifndef CSB_BINDING_STRENGTH
 #define CSB_BINDING_STRENGTH 0
@@ -112,24 +110,14 @@ TEST(RealWheels, HoldsPointFiveDownOneDegree) {
 // The first time from `from` (s) after which the true speed of the report's time series stays within `band` of
 // `speed` to the end of the run; negative when it never does.
 double SettledFrom(const std::string& report, double from, double speed, double band) {
-  std::ifstream csv(report + "/timeseries.csv");
-  std::string line;
-  std::getline(csv, line);
-  std::vector<std::string> header;
-  std::stringstream names(line);
-  for (std::string name; std::getline(names, name, ',');) header.push_back(name);
-  const auto column = [&](const std::string& name) {
-    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  const size_t t_col = column("t"), v_col = column("speed");
-  EXPECT_LT(v_col, header.size()) << "no speed column";
+  auto columns = ReadColumns(report + "/timeseries.csv");
+  const std::vector<std::string>& ts = columns["t"];
+  const std::vector<std::string>& vs = columns["speed"];
+  EXPECT_FALSE(vs.empty()) << "no speed column";
   double settled = -1.0, last = -1.0;
-  while (std::getline(csv, line)) {
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    if (cells.size() <= std::max(t_col, v_col)) continue;
-    const double t = std::stod(cells[t_col]), v = std::stod(cells[v_col]);
+  for (size_t i = 0; i < ts.size() && i < vs.size(); ++i) {
+    if (ts[i] == "?" || vs[i] == "?") continue;  // a short row
+    const double t = std::stod(ts[i]), v = std::stod(vs[i]);
     last = t;
     if (t < from) continue;
     if (std::fabs(v - speed) > band) settled = -1.0;

@@ -15,6 +15,7 @@
 #include <csb/cassie_joints.h>
 
 #include "run_metrics.h"
+#include "timeseries_csv.h"
 #include "scenario_runner.h"
 
 namespace csb::scenario {
@@ -188,23 +189,6 @@ TEST(RunMetrics, FiguresOfAMessageThatNeverCameAreNull) {
   EXPECT_TRUE(j["torque_limit_ratio_max"].IsNull());
   EXPECT_EQ(j["debug_messages"].as<int>(), 0);
   EXPECT_NEAR(j["normal_force_min_true"].as<double>(), 100.0, 1e-9);
-}
-
-// timeseries.csv as column name -> cells, as printed.
-std::map<std::string, std::vector<std::string>> ReadColumns(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    rows.push_back(cells);
-  }
-  std::map<std::string, std::vector<std::string>> columns;
-  for (size_t r = 1; r < rows.size(); ++r)
-    for (size_t c = 0; c < rows[0].size(); ++c) columns[rows[0][c]].push_back(c < rows[r].size() ? rows[r][c] : "?");
-  return columns;
 }
 
 // A lockstep-like stream: the truth of sample k + 6 comes before the estimates, command and debug of sample k, and
