@@ -34,7 +34,9 @@ class MissionLive : public ::testing::Test {
     ASSERT_TRUE(lcm_.good());
     lcm_.subscribe(channel::kGroundTruth, &MissionLive::OnTruth, this);
     lcm_.subscribe(channel::kOperatorCommand, &MissionLive::OnCommand, this);
-    lcm_.subscribe("STATUS_.*", &MissionLive::OnStatus, this);
+    // By name: over mpudpm a regex subscriber hears a channel only once its publisher's channel map has come.
+    for (const char* process : {"controller", "estimator"})
+      lcm_.subscribe(std::string(channel::kStatusPrefix) + process, &MissionLive::OnStatus, this);
   }
   void OnTruth(const lcm::ReceiveBuffer*, const std::string&, const ground_truth_t* t) { truth_ = *t, ++truths_; }
   void OnCommand(const lcm::ReceiveBuffer*, const std::string&, const operator_command_t* c) {
@@ -51,6 +53,9 @@ class MissionLive : public ::testing::Test {
     const auto end = Clock::now() + std::chrono::duration<double>(seconds);
     while (Clock::now() < end && !done()) lcm_.handleTimeout(10);
   }
+  // Handles what a process sent before it exited: a test starved of CPU beside a loaded machine may still hold its
+  // last datagrams (the mission's stand commands) unhandled when the process is gone.
+  void DrainSent() { HandleUntil(0.5, [] { return false; }); }
   std::string File(const std::string& tag) const {
     return ::testing::TempDir() + "mission_live_" + tag + "_" + std::to_string(getpid());
   }
@@ -92,6 +97,7 @@ TEST_F(MissionLive, RidesTheSpecThenStandsOnCtrlC) {
     return !mission.Running();
   });
   const int rc = mission.Wait(1);
+  DrainSent();
   const std::string log = process::ReadFile(File("mission") + ".log");
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("standing"), std::string::npos) << log;
@@ -116,7 +122,7 @@ TEST_F(MissionLive, RidesTheSpecThenStandsOnCtrlC) {
   stopped.Signal(SIGINT);
   HandleUntil(10, [&] { return !stopped.Running(); });
   const int stopped_rc = stopped.Wait(1);
-  HandleUntil(0.2, [] { return false; });
+  DrainSent();
   const std::string stopped_log = process::ReadFile(File("stopped") + ".log");
   EXPECT_EQ(stopped_rc, 0) << stopped_log;
   EXPECT_NE(stopped_log.find("stopped by the operator"), std::string::npos) << stopped_log;

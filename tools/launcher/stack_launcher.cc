@@ -24,7 +24,8 @@ void Say(const std::string& text) {
 
 StackLauncher::StackLauncher(lcm::LCM* lcm, std::vector<ProcessSpec> plan, std::string run_dir)
     : lcm_(lcm), plan_(std::move(plan)), run_dir_(std::move(run_dir)) {
-  lcm_->subscribe(std::string(channel::kStatusPrefix) + ".*", &StackLauncher::OnStatus, this);
+  for (const char* process : channel::kStackProcesses)  // by name, as kStackProcesses says why
+    lcm_->subscribe(std::string(channel::kStatusPrefix) + process, &StackLauncher::OnStatus, this);
   lcm_->subscribe(channel::kRobotOutput, &StackLauncher::OnRobotOutput, this);
 }
 
