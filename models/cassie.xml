@@ -21,7 +21,12 @@
 -->
 <mujoco model="cassie">
   <compiler angle="degree" eulerseq="zyx" autolimits="true"/>
-  <option timestep="0.0005" noslip_iterations="4"/>
+  <!-- Contacts: elliptic friction cones (Coulomb's circle, where the pyramid's square cuts the diagonals to 0.71 mu),
+       friction ten times as stiff as the normal (impratio 10) and four no-slip iterations. With the pyramidal cone and
+       impratio 1 a loaded foot crept across its pad far inside the cone (about 1 mm/s at 0.5 m/s, 4 mm/s at full
+       command) until it left the pad (docs/controller.md, "The simulated foot-pad contact"); rubber on a pad
+       does not creep. -->
+  <option timestep="0.0005" noslip_iterations="4" cone="elliptic" impratio="10"/>
 
   <default>
     <default class="cassie">

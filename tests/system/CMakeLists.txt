@@ -39,18 +39,13 @@ csb_add_gtest(test_riding_envelope SOURCES test_riding_envelope.cc LIBS csb_proc
 # "Riding envelope", has the measurements): above about 0.8 m/s the gait's thrust and braking are bound by the
 # lateral-acceleration budget of the swinging pad and the board's rocking (1 m/s from rest levels off at
 # 0.84 m/s in 40 s; braking from 1 m/s takes about 13 s to 0.3 m/s, so the profile's step to 0.8 m/s does not
-# settle in its 10 s either); without lean at 1 m/s the rider tips over outwards (0.9 s) before its feet reach the
-# cone (0.94 mu); on 1 degree (0.0175 rad) the slope's pull, g sin(0.0175) = 0.17 m/s^2, is three times what the
-# gait's thrust gives at full command near rest (0.5 m/s in 7.7 s on the flat): uphill the board rolls back, downhill
+# settle in its 10 s either); on 1 degree (0.0175 rad) the slope's pull, g sin(0.0175) = 0.17 m/s^2, is three
+# times what the gait's thrust gives at full command near rest (0.5 m/s in 7.7 s on the flat): uphill the board rolls back, downhill
 # it runs away, upright. Run one by hand:
 # tests/run_in_netns.sh build/tests/system/test_riding_envelope --gtest_filter=RidingEnvelope.<name>
-# The circle at 0.8 m/s on the lossy board falls at 15.6 s: at full command from rest the front foot walks off its
-# pad (docs/controller.md, "Limits on the lossy board").
 set_tests_properties(system.envelope.ReachesAndHoldsOneMetrePerSecondFromRest
-                     system.envelope.CircleAtPointEightHoldsTheHeading
                      system.envelope.BrakesFromOneToPointThreeWithinEightSeconds
                      system.envelope.FollowsASpeedProfileToRest
-                     system.envelope.SinusoidFromOneMetrePerSecondWithoutLeanReachesTheCone
                      system.envelope.HoldsPointThreeUpOneDegree system.envelope.HoldsPointFiveDownOneDegree
                      PROPERTIES DISABLED TRUE)
 
@@ -66,11 +61,11 @@ csb_add_gtest(test_real_wheels SOURCES test_real_wheels.cc LIBS csb_process yaml
         HoldsHalfAMetrePerSecondAtTwiceTheRollingResistance)
 # Targets of the lossy board the rider does not meet yet, kept at their targets and reported as not run
 # (docs/controller.md, "Limits on the lossy board", has each measurement and the limit that binds):
-# 0.8 and 1 m/s from rest fall at 15.6 s (at about 0.55 m/s the front foot has crept to its pad's edge, leaves it and
-# stops the board); braking 1 -> 0.3 m/s settles in 9.1 s (the lateral budget binds the braking gait at speed); one
-# degree up rolls back (-0.14 m/s), one degree down runs away (2.1 m/s): g sin(1 deg) = 0.17 m/s^2 against the
-# gait's 0.093 of gross thrust; after the shove the speed never settles within 0.05 m/s of 0.6; at Crr 0.01 the speed
-# levels off at 0.25 m/s and the rider falls at 27.5 s. Run one by hand:
+# 0.8 and 1 m/s from rest level off at 0.62 m/s, upright, the gait's thrust at its limits (with the pyramidal cone the
+# front foot crept off its pad and both fell at 15.6 s); braking 1 -> 0.3 m/s settles in 9.1 s (the lateral budget
+# binds the braking gait at speed); one degree up rolls back (-0.14 m/s), one degree down runs away (2.1 m/s):
+# g sin(1 deg) = 0.17 m/s^2 against the gait's 0.093 of gross thrust; after the shove the speed never settles within
+# 0.05 m/s of 0.6; at Crr 0.01 the speed levels off at 0.35 m/s, upright. Run one by hand:
 # tests/run_in_netns.sh build/tests/system/test_real_wheels --gtest_filter=RealWheels.<name>
 set_tests_properties(system.wheels.HoldsPointEightFromRest system.wheels.HoldsOneMetrePerSecondFromRest
                      system.wheels.BrakesFromOneToPointThreeWithinSixSeconds system.wheels.HoldsPointThreeUpOneDegree

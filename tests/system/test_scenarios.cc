@@ -87,7 +87,10 @@ TEST(System, RecoversFromALateralPush) {
   ExpectEveryStepAnswered(m);
   EXPECT_GT(m["board_displacement_max"].as<double>(), 0.2);     // measured 0.68 m: the push reached the board
   EXPECT_LT(m["pelvis_height_error_max"].as<double>(), 0.06);   // measured 0.029 m
-  EXPECT_LT(m["slip_time_s"].as<double>(), 0.02);               // measured 0.0075 s (1 episode, at the push)
+  // Measured 0.024 s in 6 episodes within 75 ms of the push, on the scene's elliptic cones; the pyramidal cone gave
+  // 0.0025-0.0075 s, but its section cuts diagonal pushes to 0.71 mu, where a foot slid unseen by the 0.98 mu figure
+  // (docs/controller.md, "The simulated foot-pad contact"). A push that the feet must hold for long fails this.
+  EXPECT_LT(m["slip_time_s"].as<double>(), 0.04);
   EXPECT_LT(m["torque_limit_ratio_max"].as<double>(), 0.8);     // measured 0.38
 }
 

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   std::string spec_file;
   app.add_option("--spec", spec_file, "scenario spec file (YAML, tools/scenario/specs/); flags override it");
   app.add_option("--out", o.out_dir, "report directory (refused when not empty, unless --overwrite)");
+  app.add_option("--model-dir", o.model_dir, "the scenes and the robot's MJCF (default: the installed models/)")
+      ->check(CLI::ExistingDirectory);
   app.add_flag("--overwrite", o.overwrite, "replace the files of an earlier run in --out");
   app.add_option("--duration", duration, "simulated seconds, > 0 (default: the scenario's)");
   app.add_option("--speed", speed, "desired speed, m/s, signed along the board's heading")

@@ -4,11 +4,11 @@
 // as it does on a real board; being a MuJoCo dry-friction constraint, it holds a board at rest on a slope gentler
 // than Crr and never drives a wheel backwards.
 //
-// Why not MuJoCo's rolling friction (contact condim 6): with the default pyramidal cone the contact's normal force
-// is shared among the ten pyramid edges of its five friction directions, so only a fraction of it limits the
-// rolling torque (measured: Crr 0.005 gave a coast-down deceleration of 0.009 m/s^2 instead of 0.049); the elliptic
-// cone, which does not share it, changes every foot contact of the robot (Cassie fell coasting at 1 m/s). A
-// load-independent joint frictionloss would not follow the load.
+// Why not MuJoCo's rolling friction (contact condim 6): with the pyramidal cone the contact's normal force is shared
+// among the ten pyramid edges of its five friction directions, so only a fraction of it limits the rolling torque
+// (measured: Crr 0.005 gave a coast-down deceleration of 0.009 m/s^2 instead of 0.049); and the wheel's rolling
+// resistance here stays one joint's figure, identified by the coast-down, whatever cone the scene's contacts use
+// (models/cassie.xml: elliptic). A load-independent joint frictionloss would not follow the load.
 #pragma once
 
 #include <array>
