@@ -123,10 +123,12 @@ TEST(FaultsInTheLoop, VelocityRidesOutA20msStateBlackoutAtSpeed) {
 
 // The controller predicted over the actuation delay plus the delay the link added, as sim_bridge measured it: its
 // horizon at the end of the run (the mean over the last 0.5 s) within half a millisecond (a sample) of
-// added_delay_ms + the shipped 3 ms actuation delay, and only the first samples, before anything was measured, on
-// the configured transport delay.
+// added_delay_ms + the shipped config's actuation delay, and only the first samples, before anything was measured,
+// on the configured transport delay.
 void ExpectHorizonFromTheMeasuredDelay(const ScenarioRun& run, double added_delay_ms) {
   if (!CompensationUnderTest()) return;
+  const double actuation_ms =
+      YAML::LoadFile(CSB_CONTROLLER_CONFIG)["delay_compensation"]["actuation_delay_ms"].as<double>();
   const YAML::Node controller = run.metrics["process_counters"]["controller"];
   const YAML::Node sim = run.metrics["process_counters"]["sim_bridge"];
   ASSERT_TRUE(controller.IsMap() && sim.IsMap());
@@ -134,8 +136,8 @@ void ExpectHorizonFromTheMeasuredDelay(const ScenarioRun& run, double added_dela
   std::printf("prediction horizon %.3f ms (sim_bridge's transport delay %.3f ms), %d ticks on the configured "
               "delay\n", horizon_ms, 1e-3 * sim["transport_delay_us"].as<double>(),
               controller["ticks_on_configured_transport_delay"].as<int>());
-  EXPECT_NEAR(horizon_ms, added_delay_ms + 3.0, 0.5);
-  EXPECT_NEAR(1e-3 * sim["transport_delay_us"].as<double>(), horizon_ms - 3.0, 0.1);
+  EXPECT_NEAR(horizon_ms, added_delay_ms + actuation_ms, 0.5);
+  EXPECT_NEAR(1e-3 * sim["transport_delay_us"].as<double>(), horizon_ms - actuation_ms, 0.1);
   EXPECT_LT(controller["ticks_on_configured_transport_delay"].as<int>(), 40);  // 20 ms
 }
 
