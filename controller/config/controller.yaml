@@ -37,7 +37,10 @@ safety:
 
 delay_compensation:             # the state is predicted over this delay before the solve (docs/realtime.md)
   enabled: true
-  actuation_delay_ms: 3         # command to joint torque: Cassie's drives (sim_bridge's torque_delay_steps)
+  actuation_delay_ms: 4         # command to joint torque: Cassie's drives' 3 ms (sim_bridge's torque_delay_steps)
+                                # and 1 ms, the middle of the 0-2 ms a link or drive may add that nothing measures:
+                                # the rate loop is then never more than 1 ms off (docs/campaigns.md: with 3, 2 of
+                                # 100 velocity draws fell, with 4 none)
   transport_delay: measured     # measured: the bridge's figure on each state (docs/realtime.md), or configured
   transport_delay_ms: 0.5       # sample to command: the value until one is measured (and with configured, always)
   rate_gain_tuned_delay_ms: 3.5 # sample to torque at which balance.dr was tuned; a longer horizon h: dr x 3.5/h
