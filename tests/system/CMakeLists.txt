@@ -40,8 +40,8 @@ csb_add_gtest(test_riding_envelope SOURCES test_riding_envelope.cc LIBS csb_proc
 # lateral-acceleration budget of the swinging pad and the board's rocking (1 m/s from rest levels off at
 # 0.84 m/s in 40 s; braking from 1 m/s takes about 13 s to 0.3 m/s, so the profile's step to 0.8 m/s does not
 # settle in its 10 s either); on 1 degree (0.0175 rad) the slope's pull, g sin(0.0175) = 0.17 m/s^2, is three
-# times what the gait's thrust gives at full command near rest (0.5 m/s in 7.7 s on the flat): uphill the board rolls back, downhill
-# it runs away, upright. Run one by hand:
+# times what the gait's thrust gives at full command near rest (0.5 m/s in 7.7 s on the flat): uphill the board
+# rolls back, downhill it runs away, upright. Run one by hand:
 # tests/run_in_netns.sh build/tests/system/test_riding_envelope --gtest_filter=RidingEnvelope.<name>
 set_tests_properties(system.envelope.ReachesAndHoldsOneMetrePerSecondFromRest
                      system.envelope.BrakesFromOneToPointThreeWithinEightSeconds

@@ -11,7 +11,8 @@ std::vector<std::string> StackChannels() {
   std::vector<std::string> channels = {channel::kRobotOutput,     channel::kBoardSensors,   channel::kMotorCommand,
                                        channel::kRobotState,      channel::kBoardState,     channel::kOperatorCommand,
                                        channel::kControllerDebug, channel::kGroundTruth};
-  for (const char* process : channel::kStackProcesses) channels.push_back(std::string(channel::kStatusPrefix) + process);
+  for (const char* process : channel::kStackProcesses)
+    channels.push_back(std::string(channel::kStatusPrefix) + process);
   return channels;
 }
 
