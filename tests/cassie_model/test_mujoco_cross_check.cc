@@ -2,6 +2,8 @@
 // link and a floating joint added so the pelvis gets a free joint) and both compute the same quantities at 1000
 // random states inside the joint limits. The URDF has no armature, damping or springs, so qM and qfrc_bias are the
 // rigid-body terms this library computes.
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -31,10 +33,15 @@ MjModelPtr LoadFloatingUrdfInMujoco() {
       "  <link name=\"world\"/>\n  <joint name=\"floating_base\" type=\"floating\">\n"
       "    <parent link=\"world\"/>\n    <child link=\"pelvis\"/>\n  </joint>\n</robot>";
   xml.replace(xml.rfind("</robot>"), 8, floating);
-  const std::string path = (std::filesystem::path(::testing::TempDir()) / "cassie_reduced_floating.urdf").string();
+  // One file per process: ctest runs each case as a process of its own, in parallel, and a case reading the file
+  // while another rewrites it read an empty document.
+  const std::string path = (std::filesystem::path(::testing::TempDir()) /
+                            ("cassie_reduced_floating_" + std::to_string(getpid()) + ".urdf"))
+                               .string();
   std::ofstream(path) << xml;
   std::string error;
   MjModelPtr m = LoadMjModel(path, &error);
+  std::filesystem::remove(path);
   EXPECT_NE(m, nullptr) << error;
   return m;
 }
