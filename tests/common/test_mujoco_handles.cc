@@ -1,6 +1,8 @@
 // The MuJoCo holders: loading with one error wording, data of the right sizes, freed by their owners.
 #include <csb/mujoco/mujoco_handles.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
 
@@ -10,7 +12,7 @@ namespace csb {
 namespace {
 
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = ::testing::TempDir() + std::to_string(getpid()) + "_" + name;
   FILE* f = std::fopen(path.c_str(), "w");
   std::fputs(text.c_str(), f);
   std::fclose(f);

@@ -54,7 +54,7 @@ class CpuLoad {
 // stderr into a file for the scope, read back by text().
 class CapturedStderr {
  public:
-  CapturedStderr() : path_(testing::TempDir() + "lcm_teardown_stderr.txt") {
+  CapturedStderr() : path_(testing::TempDir() + "lcm_teardown_stderr_" + std::to_string(getpid()) + ".txt") {
     std::fflush(stderr);
     saved_ = dup(STDERR_FILENO);
     std::FILE* f = std::fopen(path_.c_str(), "w");

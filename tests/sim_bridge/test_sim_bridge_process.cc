@@ -205,14 +205,14 @@ struct StartupResult {
 };
 
 StartupResult StartAndWait(const std::vector<std::string>& argv, const std::string& name) {
-  const std::string log = ::testing::TempDir() + name + ".log";
+  const std::string log = ::testing::TempDir() + std::to_string(getpid()) + "_" + name + ".log";
   ChildProcess p(argv, log);
   const int code = p.Wait(20);
   return {code, ReadFile(log)};
 }
 
 std::string WriteTempFile(const std::string& name, const char* text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = ::testing::TempDir() + std::to_string(getpid()) + "_" + name;
   FILE* f = fopen(path.c_str(), "w");
   fputs(text, f);
   fclose(f);
