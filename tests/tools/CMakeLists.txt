@@ -56,6 +56,8 @@ csb_tools_test(tools.render test_render NETNS)
 csb_tools_test(tools.bounds test_bounds)
 # Randomized campaigns (tools/sweep --randomize): a 6-draw campaign of 2 s velocity runs, two at a time (~40 s).
 csb_tools_test(tools.campaign test_campaign NETNS)
+# Which failures were the drive gait's thrust limit, judged on made-up report directories (~1 s).
+csb_tools_test(tools.campaign.limits test_campaign_limits)
 
 # The feedback loops exercised (the specs of tools/scenario/specs/loops/, judged by tools/scenario/bounds.yaml):
 # started off the reference and disturbed, with the shipped gains (one 15 s run each), and the mutation check: the

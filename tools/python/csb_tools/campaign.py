@@ -8,6 +8,7 @@ import os
 import shlex
 
 from . import bounds as bounds_table
+from . import thrust_limit
 from .sweep import SUMMARY_METRICS, metric_value, read_exit_code, read_metrics
 
 DRAWS_PER_SEED = 10000  # run k of campaign seed S draws variation S * 10000 + k: campaigns of other seeds never share one
@@ -114,9 +115,13 @@ def judge(run, scenario_bounds):
         reason = "out of bounds: " + "; ".join(broken)
     else:
         reason = ""
+    variation = (metrics or {}).get("variation")
+    limit = thrust_limit.measure(run["dir"]) if upright and broken else None
+    if limit is not None and limit["limited"]:
+        reason += "; " + thrust_limit.describe(limit, (variation or {}).get("rolling_resistance"))
     return {"completed": completed, "upright": upright,
             "within_bounds": upright and scenario_bounds is not None and not broken, "reason": reason,
-            "metrics": metrics, "variation": (metrics or {}).get("variation")}
+            "metrics": metrics, "variation": variation, "thrust_limit": limit}
 
 
 def summarise(runs, root, build, extra_args, bounds_path=bounds_table.BOUNDS_FILE):
@@ -135,13 +140,16 @@ def summarise(runs, root, build, extra_args, bounds_path=bounds_table.BOUNDS_FIL
         if j["within_bounds"]:
             continue
         failures.append({"id": run["id"], "draw": run["randomize"], "upright": j["upright"], "reason": j["reason"],
-                         "variation": j["variation"], "variation_file": os.path.join(run["dir"], "variation.yaml"),
+                         "thrust_limit": j["thrust_limit"], "variation": j["variation"],
+                         "variation_file": os.path.join(run["dir"], "variation.yaml"),
                          "command": reproduce_command(run, root, build, extra_args)})
     return {"scenario": scenario, "runs": n, "completed": sum(j["completed"] for _, j in judged), "upright": upright,
             "within_bounds": within, "upright_rate": upright / n if n else None, "upright_ci95": wilson(upright, n),
             "within_bounds_rate": within / n if n else None, "within_bounds_ci95": wilson(within, n),
             "bounds": scenario_bounds, "bounds_file": os.path.abspath(bounds_path), "metrics": metrics,
-            "failures": failures, "parameters": parameter_table(judged)}
+            "failures": failures,
+            "thrust_limited_failures": sum(1 for f in failures if (f["thrust_limit"] or {}).get("limited")),
+            "parameters": parameter_table(judged)}
 
 
 def bounds_table_value(metrics, key):
@@ -200,6 +208,11 @@ def write_markdown(path, c):
     for f in c["failures"]:
         lines += [f"- **{f['id']}** ({'upright' if f['upright'] else 'not upright'}): {f['reason']}",
                   f"  `{f['command']}`"]
+    if c["failures"]:
+        lines += ["", f"{c['thrust_limited_failures']} of the {len(c['failures'])} failures rode upright with the "
+                  "drive gait at its full thrust while short of the asked speed: the gait's thrust limit (the rotor's "
+                  "acceleration and the pad swing the feet's grip on the pads allows; docs/controller.md, \"Limits on "
+                  "the lossy board\") against the draw's losses, not the speed loop."]
     lines += ["", "## Which parameters the failures share", "",
               "Position in the draw range (0: low end, 1: high end); a parameter the failures share sits far from "
               "the runs' mean. Figure: campaign_failures.png.", "",
