@@ -82,9 +82,8 @@ void RidePlanner::PathErrors(double* heading_error, double* rate_error, double* 
                           speed_ * (0.5 * period + kSteeringLead));
   *heading_error = WrapAngle(heading_.mean() - tracking_.heading);
   *rate_error = heading_.rate() - tracking_.curvature * speed_;
-  // Left of the path (e > 0): turn right, as on the paper's x_d(y).
-  *lateral_term = std::clamp(s_.k_lateral * tracking_.cross_track + s_.d_lateral * tracking_.cross_track_rate,
-                             -s_.lateral_heading_max, s_.lateral_heading_max);
+  // Left of the path (e > 0): turn right, as on the paper's x_d(y). Not yet divided by the speed (Offset does).
+  *lateral_term = s_.k_lateral * tracking_.cross_track + s_.d_lateral * tracking_.cross_track_rate;
   *curvature_ff = tracking_.curvature_ahead;
 }
 
@@ -105,6 +104,10 @@ double RidePlanner::Offset(const BoardState& b, double dt, bool active) {
     // into the steering by the board's response at the speed; the feedforward alone is tan(c) / l = kappa.
     const double v =
         b.speed >= 0 ? std::max(b.speed, s_.steering_speed_min) : std::min(b.speed, -s_.steering_speed_min);
+    // As on a line below, the board closes on the path at v sin(heading error): the cross-track correction divided
+    // by the speed keeps the loop's bandwidth (k_lateral) at every speed. Undivided, it was v k_lateral, 0.15 1/s at
+    // 0.3 m/s, too slow against the gait's own sideways creep (the board rode 0.08 m off a straight path).
+    lateral_term = std::clamp(lateral_term / v, -s_.lateral_heading_max, s_.lateral_heading_max);
     const double rate = curvature * v - s_.k_heading * (heading_error + lateral_term) - s_.d_heading * rate_error;
     c = std::atan(s_.half_axle_distance * rate / v);
   } else if (active && (cmd_.heading_loop || cmd_.lateral_loop)) {

@@ -65,10 +65,6 @@ csb_tools_test(tools.campaign.limits test_campaign_limits)
 foreach(case OffReference OffSpeed ShoveOnPath YawPush LowFrictionPatch)
   csb_tools_test(system.loops.${case} test_loops.${case} NETNS)
 endforeach()
-# With the gait raised for the lossy board two cases miss their bounds, kept and not run: the shove across the path
-# leaves 0.089 m of lateral error at the end (bound 0.05 m); the yaw push takes the heading out of its 0.1 rad band
-# for 7.4 s (bound: never out). docs/campaigns.md has the cases.
-set_tests_properties(system.loops.ShoveOnPath system.loops.YawPush PROPERTIES DISABLED TRUE)
 csb_tools_test(system.loops.MutationCheck test_loops.MutationCheck NETNS)
 math(EXPR mutation_timeout "600 * ${CSB_TEST_TIME_SCALE}")
 set_tests_properties(system.loops.MutationCheck PROPERTIES TIMEOUT ${mutation_timeout})

@@ -36,15 +36,15 @@ off_speed:
 shove_on_path:
   fell: {equals: false}
   qp_failures: {max: 0}
-  speed_steps.0.settle_time_s: {max: 13.0}          # shove at 5 s: measured 10.29 s (5.3 s after it)
-  path_cross_track_max: {max: 0.1}                  # measured 0.029 m
-  lateral_error_final: {max: 0.05}                  # measured 0.018 m
+  speed_steps.0.settle_time_s: {max: 13.0}          # shove at 5 s: measured 10.3 s (5.3 s after it)
+  path_cross_track_max: {max: 0.1}                  # measured 0.032 m
+  lateral_error_final: {max: 0.05}                  # measured 0.024 m
 yaw_push:
   fell: {equals: false}
   qp_failures: {max: 0}
-  heading_error_peak: {min: 0.03}                   # the push turned the board: measured 0.062 rad
+  heading_error_peak: {min: 0.03}                   # the push turned the board: measured 0.075 rad
   heading_error_settle_time_s: {max: 0.0}           # and never beyond 0.1 rad
-  lateral_error_settle_time_s: {max: 0.0}           # nor the board 0.1 m off the line (measured 0.044 m)
+  lateral_error_settle_time_s: {max: 0.0}           # nor the board 0.1 m off the line (measured 0.030 m)
 low_friction_patch:
   fell: {equals: false}
   qp_failures: {max: 0}
