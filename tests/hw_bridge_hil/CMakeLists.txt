@@ -22,13 +22,10 @@ csb_add_gtest(test_two_host_hil SOURCES test_two_host_hil.cc hil_network.cc stat
   CASES StandsOnTheBoardThenDampsWhenTheControllerDies
         RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTheRadioSwitch
   PROPERTIES TIMEOUT 180 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" RUN_SERIAL TRUE LABELS wallclock)
-# On the lossy board (the scenes' rolling resistance) the ride holds its speed (mean 0.501 m/s, RMS error 0.022 m/s)
-# and stands on the switch (at rest 4.0 s after it), but drifts 0.54 m sideways where the bound is 0.2 m: the radio
-# steers by the heading loop alone (no cross-track loop), and 0.54 m in 30 s at 0.5 m/s is a mean heading error of
-# about 0.036 rad under the raised drive gait (an integral on the heading error took the drift to 0.43 m and the
-# circle's heading RMS over its bound). Kept at its bound, not run.
-set_tests_properties(hw_bridge_hil.TwoHostHil.RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTheRadioSwitch
-                     PROPERTIES DISABLED TRUE)
+# On the lossy board (the scenes' rolling resistance) the ride holds its speed (mean 0.502 m/s, RMS error 0.022 m/s),
+# stands on the switch (at rest 4.5 s after it) and drifts 0.058 m sideways (bound 0.2 m): the radio's centred turn
+# stick holds a straight course through the path follower (tools/operator/radio_map.h). With the heading loop alone
+# the board crept 0.54 m aside in the 30 s.
 
 # The user PC's firewall (hw_bridge/config/user_pc.nft) on the same two-namespace network. Root and nft needed; it
 # says it skipped otherwise. Not under CSB_NETNS: the test makes its own namespaces.

@@ -51,6 +51,8 @@ class OperatorProcess : public ::testing::Test {
         lcm_.publish(csb::channel::kRobotOutput, &output_);
         csb::board_state_t board{};
         board.utime = output_.utime;
+        board.x = 0.4;
+        board.y = -0.7;
         board.theta = 1.5;
         lcm_.publish(csb::channel::kBoardState, &board);
       }
@@ -85,6 +87,9 @@ TEST_F(OperatorProcess, TheRadioDrivesTheCommandsAndLosingItStands) {
     Stream(0.1);
   EXPECT_EQ(last_.mode, +operator_command_t::MODE_RIDE);
   EXPECT_NEAR(last_.desired_heading, 1.5, 1e-9) << "rides on from the board's heading";
+  ASSERT_EQ(last_.num_path_points, 2) << "the turn stick centred: the course held";
+  EXPECT_EQ(last_.path_x[0], 0.4);
+  EXPECT_EQ(last_.path_y[0], -0.7);
   EXPECT_GE(last_.desired_speed, 0.1);
   EXPECT_LT(last_.desired_speed, 0.8) << "ramping at 0.25 m/s^2, not stepped to the 1 m/s limit";
   EXPECT_EQ(detail_, "radio: ride");

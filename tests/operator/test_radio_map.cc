@@ -1,5 +1,5 @@
 // The radio map on its own: each switch position, the sticks' deadband and limits, the speed ramp and braking,
-// the heading integration, and every way the link can fail (which must stop and stand, and not ride off again).
+// the heading integration, the course held with the turn stick centred, and every way the link can fail (which must stop and stand, and not ride off again).
 #include "radio_map.h"
 
 #include <cmath>
@@ -18,7 +18,7 @@ class RadioMapTest : public ::testing::Test {
     reading_.channel.fill(0.0);
     reading_.channel[8] = 1.0;
   }
-  operator_command_t Update(double dt = 0.02) { return map_.Update(&reading_, heading_, dt, kUtime); }
+  operator_command_t Update(double dt = 0.02) { return map_.Update(&reading_, board_, dt, kUtime); }
   // Ride after arming: the switch at stand, then at ride.
   operator_command_t StartRiding() {
     Set(config_.channels.mode, 0.0);
@@ -37,7 +37,7 @@ class RadioMapTest : public ::testing::Test {
   RadioMapConfig config_;  // the documented defaults (the shipped YAML's values)
   RadioMap map_{config_};
   RadioReading reading_;
-  std::optional<double> heading_ = 1.2;
+  std::optional<BoardPose> board_ = BoardPose{2.0, -3.0, 1.2};
 };
 
 TEST_F(RadioMapTest, TheThreePositionSwitchSelectsDampingStandAndRide) {
@@ -72,10 +72,10 @@ TEST_F(RadioMapTest, RideNeedsTheSwitchSeenOutOfRideFirst) {
 }
 
 TEST_F(RadioMapTest, RideNeedsABoardHeading) {
-  heading_.reset();
+  board_.reset();
   EXPECT_EQ(StartRiding().mode, +operator_command_t::MODE_STAND);
   EXPECT_EQ(map_.fault(), RadioFault::kNoBoardHeading);
-  heading_ = 0.3;
+  board_ = BoardPose{0.0, 0.0, 0.3};
   EXPECT_EQ(Update().mode, +operator_command_t::MODE_RIDE);
 }
 
@@ -162,7 +162,7 @@ TEST_F(RadioMapTest, LosingTheRadioStopsAndStandsAndRidingNeedsTheSwitchAgain) {
 
 TEST_F(RadioMapTest, ASilentRobotOrANonFiniteChannelStands) {
   StartRiding();
-  EXPECT_EQ(map_.Update(nullptr, heading_, 0.02, kUtime).mode, +operator_command_t::MODE_STAND);
+  EXPECT_EQ(map_.Update(nullptr, board_, 0.02, kUtime).mode, +operator_command_t::MODE_STAND);
   EXPECT_EQ(map_.fault(), RadioFault::kRobotSilent);
   EXPECT_EQ(map_.counters().robot_silences, 1u);
   StartRiding();
@@ -180,9 +180,73 @@ TEST_F(RadioMapTest, AStalledUpdateDoesNotJumpTheSpeedOrHeading) {
   StartRiding();
   Set(config_.channels.speed, 1.0);
   Set(config_.channels.heading_rate, 1.0);
-  const operator_command_t c = map_.Update(&reading_, heading_, 5.0, kUtime);  // five seconds late
+  const operator_command_t c = map_.Update(&reading_, board_, 5.0, kUtime);  // five seconds late
   EXPECT_LE(c.desired_speed, 0.1 * config_.acceleration + 1e-12);
   EXPECT_GE(c.desired_heading, 1.2 - 0.1 * config_.heading_rate_max - 1e-12);
+}
+
+// The held course: with the turn stick centred a straight path from where the board was when the stick centred,
+// along the desired heading, far ahead; unchanged while the board rides along it (a changed path restarts the
+// controller's progress on it).
+void ExpectCourse(const operator_command_t& c, double x, double y, double heading) {
+  ASSERT_EQ(c.num_path_points, 2);
+  ASSERT_EQ(c.path_x.size(), 2u);
+  ASSERT_EQ(c.path_y.size(), 2u);
+  EXPECT_FALSE(c.path_closed);
+  EXPECT_DOUBLE_EQ(c.path_x[0], x);
+  EXPECT_DOUBLE_EQ(c.path_y[0], y);
+  const double dx = c.path_x[1] - x, dy = c.path_y[1] - y;
+  EXPECT_NEAR(std::hypot(dx, dy), kHeldCourseLength, 1e-6);
+  EXPECT_NEAR(std::atan2(dy, dx), heading, 1e-12);
+}
+
+TEST_F(RadioMapTest, ACentredTurnStickHoldsAStraightCourseThroughTheBoard) {
+  ExpectCourse(StartRiding(), 2.0, -3.0, 1.2);
+  Set(config_.channels.speed, 1.0);
+  board_ = BoardPose{2.3, -2.5, 1.25};  // the board has moved on and rocks with the gait
+  const operator_command_t c = RideFor(1.0);
+  ExpectCourse(c, 2.0, -3.0, 1.2);
+  EXPECT_TRUE(c.heading_loop);
+  EXPECT_EQ(c.desired_heading, 1.2);
+  EXPECT_GT(c.desired_speed, 0.2);
+}
+
+TEST_F(RadioMapTest, TurningDropsTheCourseAndCentringLaysANewOneWhereTheBoardIs) {
+  StartRiding();
+  Set(config_.channels.heading_rate, -1.0);  // left
+  const operator_command_t turning = RideFor(1.0);
+  EXPECT_EQ(turning.num_path_points, 0) << "a turn is the heading loop's";
+  EXPECT_TRUE(turning.path_x.empty());
+  EXPECT_NEAR(turning.desired_heading, 1.2 + config_.heading_rate_max, 1e-9);
+  Set(config_.channels.heading_rate, 0.0);
+  board_ = BoardPose{1.7, -2.6, 1.5};
+  ExpectCourse(Update(), 1.7, -2.6, 1.2 + config_.heading_rate_max);
+  Set(config_.channels.heading_rate, 0.02);  // inside the deadband: still centred
+  ExpectCourse(Update(), 1.7, -2.6, 1.2 + config_.heading_rate_max);
+}
+
+TEST_F(RadioMapTest, StandingDropsTheCourseAndTheNextRideLaysItAgain) {
+  StartRiding();
+  board_ = BoardPose{4.0, 1.0, -0.5};
+  Set(config_.channels.mode, 0.0);
+  const operator_command_t stand = Update();
+  EXPECT_EQ(stand.mode, +operator_command_t::MODE_STAND);
+  EXPECT_EQ(stand.num_path_points, 0);
+  Set(config_.channels.mode, 1.0);
+  ExpectCourse(Update(), 4.0, 1.0, -0.5);
+}
+
+TEST_F(RadioMapTest, WithoutTheCourseHoldACentredStickHoldsTheHeadingAlone) {
+  RadioMapConfig heading_only = config_;
+  heading_only.hold_course = false;
+  RadioMap map(heading_only);
+  Set(config_.channels.mode, 0.0);
+  map.Update(&reading_, board_, 0.02, kUtime);
+  Set(config_.channels.mode, 1.0);
+  const operator_command_t c = map.Update(&reading_, board_, 0.02, kUtime);
+  EXPECT_EQ(c.mode, +operator_command_t::MODE_RIDE);
+  EXPECT_EQ(c.num_path_points, 0);
+  EXPECT_EQ(c.desired_heading, 1.2);
 }
 
 }  // namespace

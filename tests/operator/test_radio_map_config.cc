@@ -47,6 +47,7 @@ TEST(RadioMapConfig, TheShippedFileLoadsWithTheDocumentedMap) {
   EXPECT_EQ(c.rate_hz, 50);
   EXPECT_EQ(c.speed_limit_max, 1.0);
   EXPECT_EQ(c.braking, 1.0);
+  EXPECT_TRUE(c.hold_course);
 }
 
 TEST(RadioMapConfig, BadValuesAreRefusedNamingTheKey) {
@@ -56,6 +57,8 @@ TEST(RadioMapConfig, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(LoadWith("deadband: 0.05", "deadband: fast").find("deadband: not a number"), std::string::npos);
   EXPECT_NE(LoadWith("  limit_max: 1.0", "  limit_max: 3").find("speed.limit_max"), std::string::npos);
   EXPECT_NE(LoadWith("rate_hz: 50", "").find("rate_hz: missing"), std::string::npos);
+  EXPECT_NE(LoadWith("hold_course: true", "hold_course: yes please").find("hold_course: must be true or false"),
+            std::string::npos);
 }
 
 TEST(RadioMapConfig, AMissingFileIsAClearError) {

@@ -41,7 +41,8 @@ void OperatorNode::OnRobotOutput(const lcm::ReceiveBuffer*, const std::string&, 
 }
 
 void OperatorNode::OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* msg) {
-  if (std::isfinite(msg->theta)) board_heading_ = msg->theta;
+  if (std::isfinite(msg->x) && std::isfinite(msg->y) && std::isfinite(msg->theta))
+    board_ = BoardPose{msg->x, msg->y, msg->theta};
 }
 
 // The robot's clock now: its newest sample's time, moved on by the time since it came (nothing while it streams).
@@ -56,7 +57,7 @@ void OperatorNode::Tick(int64_t now_us) {
   const bool robot_fresh =
       robot_arrival_us_ >= 0 && now_us - robot_arrival_us_ <= static_cast<int64_t>(config_.robot_output_timeout_s * 1e6);
   const operator_command_t command =
-      map_.Update(robot_fresh ? &reading_ : nullptr, board_heading_, dt, CommandTime(now_us));
+      map_.Update(robot_fresh ? &reading_ : nullptr, board_, dt, CommandTime(now_us));
   Publish(command, now_us);
 }
 

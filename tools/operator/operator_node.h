@@ -1,4 +1,4 @@
-// The operator process's loop: robot_output_t (the radio) and board_state_t (the heading to ride on from) in,
+// The operator process's loop: robot_output_t (the radio) and board_state_t (the pose to ride on from) in,
 // operator_command_t out at the configured rate, through RadioMap; STATUS_operator says whether the radio is obeyed
 // and why not. A command is stamped with the newest robot sample's time, the clock the controller judges it by.
 #pragma once
@@ -42,7 +42,7 @@ class OperatorNode {
   RadioReading reading_;
   int64_t robot_utime_ = -1;      // newest robot sample's own time
   int64_t robot_arrival_us_ = -1; // ... and when it came (monotonic)
-  std::optional<double> board_heading_;
+  std::optional<BoardPose> board_;
   int64_t last_tick_us_ = -1;
 };
 

@@ -64,11 +64,31 @@ operator_command_t StandCommand(int64_t utime) {
 
 operator_command_t RadioMap::Stand(int64_t utime) {
   riding_ = false;
+  course_held_ = false;
   speed_ = 0.0;
   return StandCommand(utime);
 }
 
-operator_command_t RadioMap::Update(const RadioReading* reading, std::optional<double> board_heading, double dt,
+// Heading alone does not hold a course: the drive gait's sway makes the board creep sideways of its mean heading
+// (0.54 m in a 30 s ride at 0.5 m/s on the lossy board), so a centred turn stick lays a straight path through the
+// board along the desired heading, and the controller's path follower holds the line. It is laid once when the
+// stick centres and kept unchanged (a changed path would restart the follower's progress); a turn drops it.
+void RadioMap::HoldCourse(double turn, const BoardPose& board, operator_command_t* c) {
+  if (!config_.hold_course || turn != 0.0) {
+    course_held_ = false;
+    return;
+  }
+  if (!course_held_) {
+    course_x_ = board.x, course_y_ = board.y;
+    course_held_ = true;
+  }
+  c->num_path_points = 2;
+  c->path_x = {course_x_, course_x_ + kHeldCourseLength * std::cos(heading_)};
+  c->path_y = {course_y_, course_y_ + kHeldCourseLength * std::sin(heading_)};
+  c->path_closed = false;
+}
+
+operator_command_t RadioMap::Update(const RadioReading* reading, std::optional<BoardPose> board, double dt,
                                     int64_t utime) {
   ++counters_.updates;
   dt = std::clamp(dt, 0.0, 0.1);  // a stalled process must not turn a stick into a jump
@@ -86,12 +106,12 @@ operator_command_t RadioMap::Update(const RadioReading* reading, std::optional<d
     return c;
   }
   if (mode == SwitchMode::kStand) return Stand(utime);
-  if (!armed_ || !board_heading) {
+  if (!armed_ || !board) {
     fault_ = armed_ ? RadioFault::kNoBoardHeading : RadioFault::kRideNotArmed;
     ++counters_.refused_rides;
     return Stand(utime);
   }
-  if (!riding_) heading_ = *board_heading;  // ride on from where the board points
+  if (!riding_) heading_ = board->heading;  // ride on from where the board points
   riding_ = true;
 
   speed_limit_ = SpeedLimit(ch[config_.channels.speed_limit]);
@@ -114,6 +134,7 @@ operator_command_t RadioMap::Update(const RadioReading* reading, std::optional<d
   c.desired_heading = heading_;
   c.desired_heading_rate = turn;
   c.num_path_points = 0;
+  HoldCourse(turn, *board, &c);
   return c;
 }
 

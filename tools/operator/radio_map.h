@@ -1,9 +1,11 @@
 // The robot's radio as the operator's commands: the mode switch, the sticks, the lean switch and the speed knob of
 // robot_output_t.radio_channel become operator_command_t, with a deadband on the sticks, a speed ramp (braking
-// with the stick pulled back) and the heading integrated from the turn stick. Loss of the radio link, a
+// with the stick pulled back) and the heading integrated from the turn stick; with the turn stick centred the course
+// is held as a straight path laid through the board along that heading. Loss of the radio link, a
 // non-finite channel or a silent robot means stop and stand; riding again then needs the mode switch to be seen
-// out of its ride position first, so that the robot never sets off by itself when the link comes back. No I/O,
-// no allocation: the operator process and the tests drive it directly.
+// out of its ride position first, so that the robot never sets off by itself when the link comes back. No I/O
+// (at 50 Hz, outside the real-time loops; a held course's two path points are the command's only allocation): the
+// operator process and the tests drive it directly.
 #pragma once
 
 #include <array>
@@ -26,6 +28,18 @@ struct RadioReading {
 
 enum class SwitchMode { kDamping, kStand, kRide };
 
+// The estimator's board pose (BOARD_STATE: world x, y in m, heading in rad): a ride starts from its heading and a
+// held course is laid through its position.
+struct BoardPose {
+  double x = 0.0;
+  double y = 0.0;
+  double heading = 0.0;
+};
+
+// A held course is a straight path this long ahead of the board: far beyond any ride, so its end (where the
+// controller would stop) is never near.
+inline constexpr double kHeldCourseLength = 10000.0;  // m
+
 // A stand command at utime: zero speed, every loop off, no path.
 operator_command_t StandCommand(int64_t utime);
 
@@ -46,10 +60,9 @@ class RadioMap {
   explicit RadioMap(const RadioMapConfig& config) : config_(config) {}
 
   // One update, dt seconds after the previous one. reading is null when the robot has been silent for longer than
-  // the timeout; board_heading is the estimator's board heading (rad), when one has come. utime stamps the
-  // command (the robot's clock, as the controller judges it).
-  operator_command_t Update(const RadioReading* reading, std::optional<double> board_heading, double dt,
-                            int64_t utime);
+  // the timeout; board is the estimator's board pose, when one has come. utime stamps the command (the robot's
+  // clock, as the controller judges it).
+  operator_command_t Update(const RadioReading* reading, std::optional<BoardPose> board, double dt, int64_t utime);
 
   RadioFault fault() const { return fault_; }
   const RadioMapCounters& counters() const { return counters_; }
@@ -64,6 +77,7 @@ class RadioMap {
  private:
   operator_command_t Stand(int64_t utime);
   RadioFault Check(const RadioReading* reading);
+  void HoldCourse(double turn, const BoardPose& board, operator_command_t* c);
 
   RadioMapConfig config_;
   RadioMapCounters counters_;
@@ -74,6 +88,8 @@ class RadioMap {
   double speed_ = 0.0;    // m/s, the ramped desired speed
   double speed_limit_ = 0.0;
   double heading_ = 0.0;  // rad, unwrapped desired heading while riding
+  bool course_held_ = false;  // a straight course is laid (the turn stick centred since)
+  double course_x_ = 0.0, course_y_ = 0.0;  // m, world: where the held course starts
 };
 
 }  // namespace csb::operator_radio

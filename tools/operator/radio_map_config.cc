@@ -39,6 +39,7 @@ RadioMapConfig LoadRadioMapConfig(const std::string& path) {
   c.acceleration = r.Number("speed.acceleration", 0.01, 5);
   c.braking = r.Number("speed.braking", 0.01, 10);
   c.heading_rate_max = r.Number("heading_rate_max", 0, 2);
+  c.hold_course = r.Bool("hold_course");
   return c;
 }
 

@@ -27,6 +27,7 @@ struct RadioMapConfig {
   double acceleration = 0.25;     // m/s^2: the desired speed ramps up (and coasts down) at this rate
   double braking = 1.0;           // m/s^2: ... and falls at this rate with the stick pulled back
   double heading_rate_max = 0.4;  // rad/s at full right stick
+  bool hold_course = true;        // a centred turn stick holds a straight course (a path), not the heading alone
 };
 
 using ConfigError = csb::ConfigError;  // "FILE: KEY: REASON"

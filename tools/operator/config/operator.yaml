@@ -21,3 +21,5 @@ speed:
   braking: 1.0                # m/s^2: ... and falls at this rate with the stick pulled back
 
 heading_rate_max: 0.4         # rad/s at full right stick
+hold_course: true             # turn stick centred: hold a straight course (a path through the board along the
+                              # heading); false: the heading alone, and the drive gait's sway creeps the board aside
