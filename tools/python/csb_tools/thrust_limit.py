@@ -3,10 +3,12 @@ of ride.amplitude_max while the board stayed below the speed. Then the shortfall
 the run's losses (docs/controller.md, "Limits on the lossy board": the rotor's acceleration and the pad swing that
 the feet's grip on the pads allows), not the speed loop; a campaign's report says so for each such failure."""
 
-import csv
 import os
 
+import numpy as np
 import yaml
+
+from .report import read_timeseries
 
 SHORT_OF = 0.9        # short of the speed: below 90 % of the asked speed, in the asked direction
 FULL = 0.98           # at full thrust: the signed command at 98 % of ride.amplitude_max or beyond
@@ -31,32 +33,21 @@ def measure(run_dir):
     a_max = amplitude_max(run_dir)
     if a_max is None:
         return None
-    try:
-        with open(os.path.join(run_dir, "timeseries.csv"), newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError:
+    columns = read_timeseries(os.path.join(run_dir, "timeseries.csv"))
+    names = ("t", "speed", "speed_d", "gait_amplitude")
+    if not all(n in columns for n in names):
         return None
-    short = full = 0
-    dt = None
-    previous_t = None
-    try:
-        for row in rows:
-            t, speed, asked, command = (float(row[k]) for k in ("t", "speed", "speed_d", "gait_amplitude"))
-            if previous_t is not None and dt is None and t > previous_t:
-                dt = t - previous_t
-            previous_t = t
-            if abs(asked) < MIN_ASKED:
-                continue
-            sign = 1.0 if asked > 0 else -1.0
-            if sign * speed >= SHORT_OF * abs(asked):
-                continue
-            short += 1
-            if sign * command >= FULL * a_max:
-                full += 1
-    except (KeyError, TypeError, ValueError):
+    t, speed, asked, command = (columns[n] for n in names)
+    if np.isnan(np.stack([t, speed, asked, command])).any():
         return None
-    seconds_short = short * (dt or 0.0)
-    share = full / short if short else None
+    steps = np.diff(t)
+    dt = steps[steps > 0][0] if (steps > 0).any() else 0.0
+    sign = np.where(asked > 0, 1.0, -1.0)
+    short = (np.abs(asked) >= MIN_ASKED) & (sign * speed < SHORT_OF * np.abs(asked))
+    full = short & (sign * command >= FULL * a_max)
+    n_short = int(short.sum())
+    seconds_short = n_short * float(dt)
+    share = int(full.sum()) / n_short if n_short else None   # plain floats: campaign.json is written by json
     return {"seconds_short": round(seconds_short, 3),
             "share_at_full_thrust": None if share is None else round(share, 4),
             "limited": share is not None and seconds_short >= MIN_SHORT_S and share >= LIMITED_SHARE}
