@@ -1,5 +1,6 @@
 // The radio map on its own: each switch position, the sticks' deadband and limits, the speed ramp and braking,
-// the heading integration, the course held with the turn stick centred, and every way the link can fail (which must stop and stand, and not ride off again).
+// the heading integration, the course held with the turn stick centred, and every way the link can fail (which
+// must stop and stand, and not ride off again).
 #include "radio_map.h"
 
 #include <cmath>
