@@ -57,6 +57,9 @@ ride:
   amplitude_max: 0.2            # rad, |a|, the speed loop's signed thrust command
   rotor_amplitude_max: 0.2      # rad, pelvis yaw: psi = a_r sin(w t), a_r = min(|a|, this)
   pad_amplitude_max: 0.13       # rad, a_p: the swinging pad turns by 2 a_p about the offset
+  brake_pad_amplitude_max: 0.15 # rad, a_p while braking (the back pad swings against the motion): with it one
+                                # degree down is held at 0.5 m/s (0.13 ran away to 2.1 m/s); 0.15 driving slid
+                                # the feet and fell from 0.6 m/s up (docs/controller.md, "Limits on the lossy board")
   board_yaw_per_rotor: 0.8      # the board's heading rocks by this times the rotor's swing (the rider's yaw inertia
                                 # is the larger): at speed v it sways the path sideways at v w 0.8 a_r, held to the
                                 # pad's swing budget
@@ -101,6 +104,7 @@ bindings:                       # the feet held to the pads (controller --bindin
   swing_acceleration_max: 0.8   # m/s^2 (ride.swing_budget gives 0.55 with the friction contact)
   rotor_acceleration_max: 24    # rad/s^2 (16 with the friction contact: the feet's torsional grip)
   pad_amplitude_max: 0.17       # rad (0.13; 0.17 walked the feet off the pads without bindings)
+  brake_pad_amplitude_max: 0.17 # rad (0.15 with the friction contact)
   frequency: 8.0                # rad/s, w at rest: 12 (with 36 rad/s^2) held 0.3 m/s up one degree (0.006 at 8)
                                 # but broke the 600 N bindings on the flat at 2.9 s
   frequency_max: 16.0           # rad/s, w at speed (10): 10, 12, 14, 16 held 0.78, 0.89, 0.94, 1.00 for 1 m/s

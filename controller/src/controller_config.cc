@@ -75,6 +75,7 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   ride.sway_fade_horizon_ms[0] = fade[0], ride.sway_fade_horizon_ms[1] = fade[1];
   ride.com_height = c.target.com_height;
   ride.pad_amplitude_max = r.AtLeast("ride.pad_amplitude_max", 0);
+  ride.brake_pad_amplitude_max = r.AtLeast("ride.brake_pad_amplitude_max", 0);
   ride.board_yaw_per_rotor = r.AtLeast("ride.board_yaw_per_rotor", 0.01);
   ride.stop_speed = r.AtLeast("ride.stop_speed", 0.001);
   ride.stand_brake_speed = r.AtLeast("ride.stand_brake_speed", ride.stop_speed);
@@ -114,6 +115,9 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   c.bindings.pad_amplitude_max = r.AtLeast("bindings.pad_amplitude_max", 0);
   if (c.bindings.pad_amplitude_max > kHipYawRange)
     r.Fail("bindings.pad_amplitude_max", "exceeds the hip-yaw joint range");
+  c.bindings.brake_pad_amplitude_max = r.AtLeast("bindings.brake_pad_amplitude_max", 0);
+  if (c.bindings.brake_pad_amplitude_max > kHipYawRange)
+    r.Fail("bindings.brake_pad_amplitude_max", "exceeds the hip-yaw joint range");
   c.bindings.frequency = r.AtLeast("bindings.frequency", 0.1);
   c.bindings.frequency_max = r.AtLeast("bindings.frequency_max", c.bindings.frequency);
   c.bindings.brake_frequency_max = r.AtLeast("bindings.brake_frequency_max", c.bindings.frequency);
@@ -134,6 +138,7 @@ void UseBindings(ControllerConfig* c) {
   c->ride.swing_acceleration_max = c->bindings.swing_acceleration_max;
   c->ride.rotor_acceleration_max = c->bindings.rotor_acceleration_max;
   c->ride.pad_amplitude_max = c->bindings.pad_amplitude_max;
+  c->ride.brake_pad_amplitude_max = c->bindings.brake_pad_amplitude_max;
   c->ride.frequency = c->bindings.frequency;
   c->ride.frequency_max = c->bindings.frequency_max;
   c->ride.brake_frequency_max = c->bindings.brake_frequency_max;

@@ -163,8 +163,8 @@ RidePlanner::Gait RidePlanner::ShapeGait(double a, double c, double speed, doubl
   const double rocking_limit = budget / (s_.board_yaw_per_rotor * w * std::max(std::fabs(speed), 1e-3));
   g.rotor = std::min({std::fabs(a), s_.rotor_amplitude_max, room, s_.rotor_acceleration_max / (w * w), rocking_limit});
   // Hips: the swinging pad's leg turns by 2 a_p - a_r, the other leg by -a_r (its pad stays at the offset).
-  const double pad_max =
-      std::max(0.0, std::min({NoSlipAmplitude(speed, budget), s_.pad_amplitude_max, 0.5 * (room + g.rotor)}));
+  const double pad_limit = a * speed < 0.0 ? s_.brake_pad_amplitude_max : s_.pad_amplitude_max;
+  const double pad_max = std::max(0.0, std::min({NoSlipAmplitude(speed, budget), pad_limit, 0.5 * (room + g.rotor)}));
   g.pad = std::clamp(a, -pad_max, pad_max);
   const double swing = 2.0 * std::fabs(g.pad) - g.rotor;
   if (a >= 0) {

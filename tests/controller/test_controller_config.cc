@@ -125,6 +125,7 @@ TEST(ControllerConfig, BindingsReplaceTheFrictionContactsLimitsOnly) {
   EXPECT_DOUBLE_EQ(bound.ride.swing_acceleration_max, friction.bindings.swing_acceleration_max);
   EXPECT_DOUBLE_EQ(bound.ride.rotor_acceleration_max, friction.bindings.rotor_acceleration_max);
   EXPECT_DOUBLE_EQ(bound.ride.pad_amplitude_max, friction.bindings.pad_amplitude_max);
+  EXPECT_DOUBLE_EQ(bound.ride.brake_pad_amplitude_max, friction.bindings.brake_pad_amplitude_max);
   EXPECT_DOUBLE_EQ(bound.ride.frequency, friction.bindings.frequency);
   EXPECT_DOUBLE_EQ(bound.ride.frequency_max, friction.bindings.frequency_max);
   EXPECT_DOUBLE_EQ(bound.ride.brake_frequency_max, friction.bindings.brake_frequency_max);
@@ -133,6 +134,7 @@ TEST(ControllerConfig, BindingsReplaceTheFrictionContactsLimitsOnly) {
   EXPECT_GT(bound.ride.swing_acceleration_max, friction.ride.swing_acceleration_max);
   EXPECT_GT(bound.ride.rotor_acceleration_max, friction.ride.rotor_acceleration_max);
   EXPECT_GT(bound.ride.pad_amplitude_max, friction.ride.pad_amplitude_max);
+  EXPECT_GT(bound.ride.brake_pad_amplitude_max, friction.ride.brake_pad_amplitude_max);
   EXPECT_GT(bound.ride.frequency_max, friction.ride.frequency_max);
   EXPECT_EQ(bound.contact.normal_force_min, friction.contact.normal_force_min);
   EXPECT_EQ(bound.ride.kv, friction.ride.kv);
@@ -145,6 +147,12 @@ TEST(ControllerConfig, BindingsSectionIsRequiredAndChecked) {
   const std::string wide = LoadError(
       WriteEdited("wide_pad", [](YAML::Node& c) { c["bindings"]["pad_amplitude_max"] = 0.5; }));
   EXPECT_NE(wide.find("bindings.pad_amplitude_max"), std::string::npos) << wide;
+  const std::string wide_brake = LoadError(
+      WriteEdited("wide_brake_pad", [](YAML::Node& c) { c["bindings"]["brake_pad_amplitude_max"] = 0.5; }));
+  EXPECT_NE(wide_brake.find("bindings.brake_pad_amplitude_max"), std::string::npos) << wide_brake;
+  const std::string missing = LoadError(
+      WriteEdited("no_brake_pad", [](YAML::Node& c) { c["ride"].remove("brake_pad_amplitude_max"); }));
+  EXPECT_NE(missing.find("ride.brake_pad_amplitude_max"), std::string::npos) << missing;
 }
 
 }  // namespace

@@ -188,6 +188,26 @@ TEST_F(RidePlannerTest, BrakingGaitSwingsTheBackPadInPhaseWithTheRotor) {
   EXPECT_LE(max_joint_, settings_.hip_yaw_limit + 1e-12);
 }
 
+// The braking swing has its own limit: near rest and at 0.3 m/s (below the no-slip limit) the back pad swings to
+// brake_pad_amplitude_max while braking, the front pad to pad_amplitude_max while driving; each at full command.
+TEST_F(RidePlannerTest, BrakingSwingHasItsOwnLimit) {
+  ASSERT_GT(settings_.brake_pad_amplitude_max, settings_.pad_amplitude_max);
+  cmd_.speed_loop = true;
+  board_.speed = board_.yd = 0.3;
+  cmd_.desired_speed = 1.5;
+  Run(3.0);
+  ASSERT_NEAR(debug_.amplitude, settings_.amplitude_max, 1e-12);
+  EXPECT_NEAR(debug_.pad_amplitude, settings_.pad_amplitude_max, 1e-12);
+  cmd_.desired_speed = 0.0;
+  Run(3.0);
+  ASSERT_NEAR(debug_.amplitude, -settings_.amplitude_max, 1e-12);
+  EXPECT_NEAR(debug_.pad_amplitude, -settings_.brake_pad_amplitude_max, 1e-12);
+  EXPECT_LE(max_joint_, settings_.hip_yaw_limit + 1e-12);
+  board_.speed = board_.yd = -0.3;  // riding backwards the same command drives: the driving limit again
+  Run(0.1);
+  EXPECT_NEAR(debug_.pad_amplitude, -settings_.pad_amplitude_max, 1e-12);
+}
+
 TEST_F(RidePlannerTest, GaitIsFasterAtSpeed) {
   cmd_.speed_loop = true;
   cmd_.desired_speed = 1.0;

@@ -41,7 +41,8 @@ csb_add_gtest(test_riding_envelope SOURCES test_riding_envelope.cc LIBS csb_proc
 # 0.84 m/s in 40 s; braking from 1 m/s takes about 13 s to 0.3 m/s, so the profile's step to 0.8 m/s does not
 # settle in its 10 s either); on 1 degree (0.0175 rad) the slope's pull, g sin(0.0175) = 0.17 m/s^2, is three
 # times what the gait's thrust gives at full command near rest (0.5 m/s in 7.7 s on the flat): uphill the board
-# rolls back, downhill it runs away, upright. Run one by hand:
+# rolls back, upright; downhill the braking swing (brake_pad_amplitude_max) holds the mean (0.501 m/s) but at its
+# full swing the speed's ripple leaves the RMS error of the last 10 s at 0.053 m/s (bound 0.05). Run one by hand:
 # tests/run_in_netns.sh build/tests/system/test_riding_envelope --gtest_filter=RidingEnvelope.<name>
 set_tests_properties(system.envelope.ReachesAndHoldsOneMetrePerSecondFromRest
                      system.envelope.BrakesFromOneToPointThreeWithinEightSeconds
@@ -62,14 +63,16 @@ csb_add_gtest(test_real_wheels SOURCES test_real_wheels.cc LIBS csb_process yaml
 # Targets of the lossy board the rider does not meet yet, kept at their targets and reported as not run
 # (docs/controller.md, "Limits on the lossy board", has each measurement and the limit that binds):
 # 0.8 and 1 m/s from rest level off at 0.62 m/s, upright, the gait's thrust at its limits (with the pyramidal cone the
-# front foot crept off its pad and both fell at 15.6 s); braking 1 -> 0.3 m/s settles in 9.1 s (the lateral budget
-# binds the braking gait at speed); one degree up rolls back (-0.14 m/s), one degree down runs away (2.1 m/s):
-# g sin(1 deg) = 0.17 m/s^2 against the gait's 0.093 of gross thrust; after the shove the speed never settles within
-# 0.05 m/s of 0.6; at Crr 0.01 the speed levels off at 0.35 m/s, upright. Run one by hand:
+# front foot crept off its pad and both fell at 15.6 s); braking 1 -> 0.3 m/s settles in 8.4 s (the lateral budget
+# binds the braking gait at speed); one degree up rolls back (-0.10 m/s): g sin(1 deg) = 0.17 m/s^2 against the
+# gait's 0.093 of gross thrust; after the shove the speed never settles within 0.05 m/s of 0.6 (0.6 m/s is the top
+# speed's edge: the gait's ripple and its last 0.05 m/s of thrust); at Crr 0.01 the speed levels off at 0.35 m/s,
+# upright. One degree down at 0.5 m/s is held by the braking swing's own limit (0.15 rad), at the edge of what the
+# braking gait holds: 1.1 degrees at 0.5 m/s, or 1 degree at 0.6 m/s, runs away. Run one by hand:
 # tests/run_in_netns.sh build/tests/system/test_real_wheels --gtest_filter=RealWheels.<name>
 set_tests_properties(system.wheels.HoldsPointEightFromRest system.wheels.HoldsOneMetrePerSecondFromRest
                      system.wheels.BrakesFromOneToPointThreeWithinSixSeconds system.wheels.HoldsPointThreeUpOneDegree
-                     system.wheels.HoldsPointFiveDownOneDegree system.wheels.ShoveAlongTheBoardIsTakenOutWithinFiveSeconds
+                     system.wheels.ShoveAlongTheBoardIsTakenOutWithinFiveSeconds
                      system.wheels.HoldsHalfAMetrePerSecondAtTwiceTheRollingResistance
                      PROPERTIES DISABLED TRUE)
 

@@ -79,6 +79,7 @@ struct BindingSettings {
   double swing_acceleration_max;  // m/s^2, the swinging pad's sideways acceleration (ride.swing_budget's product)
   double rotor_acceleration_max;  // rad/s^2, ride.rotor_acceleration_max
   double pad_amplitude_max;       // rad, ride.pad_amplitude_max
+  double brake_pad_amplitude_max; // rad, ride.brake_pad_amplitude_max
   double frequency;               // rad/s, ride.frequency: the gait's w at rest
   double frequency_max;           // rad/s, ride.frequency_max: the gait's w at speed
   double brake_frequency_max;     // rad/s, ride.brake_frequency_max: w at speed while braking

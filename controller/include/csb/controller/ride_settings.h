@@ -13,6 +13,9 @@ struct RideSettings {
   double amplitude_max;      // rad, |a|, the speed loop's thrust command
   double rotor_amplitude_max;  // rad, pelvis-yaw (rotor) amplitude
   double pad_amplitude_max;  // rad, a_p: the swinging pad turns by 2 a_p about the offset
+  // rad, a_p while the gait brakes (the back pad swings, against the motion): the feet hold a harder braking swing
+  // than a driving one, and a board running away downhill needs it.
+  double brake_pad_amplitude_max;
   double board_yaw_per_rotor;  // the board's heading rocks by this times the rotor's swing (measured in simulation)
   double rotor_acceleration_max;  // rad/s^2, a_r w^2: the rotor's yaw reaction the feet hold on the pads
   double stop_speed;         // m/s: asked for rest and slower than this, the gait stops
