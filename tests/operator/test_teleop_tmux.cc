@@ -9,6 +9,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <atomic>
@@ -61,6 +62,8 @@ class TeleopInTmux : public ::testing::Test {
     while (!stop_) {
       csb::board_state_t board{};
       board.utime = (utime += 10000);
+      board.x = 1.5;
+      board.y = -2.0;
       board.theta = 0.7;
       board.speed = 0.31;
       lcm.publish(csb::channel::kBoardState, &board);
@@ -124,6 +127,7 @@ TEST_F(TeleopInTmux, KeysChangeThePublishedCommandAndTheStatusLineShowsTheStack)
   EXPECT_NEAR(last_.desired_heading_rate, 0.05, 1e-9);
   EXPECT_GT(last_.desired_heading, 0.7) << "turning left from the board's heading";
   EXPECT_LT(last_.desired_heading, 0.7 + 0.05 * 3.0) << "integrated at 0.05 rad/s, not jumped";
+  EXPECT_EQ(last_.num_path_points, 0) << "turning: the heading loop's";
   EXPECT_NEAR(static_cast<double>(last_.utime), static_cast<double>(utime_.load()), 50000.0) << "the estimator's clock";
   EXPECT_TRUE(last_.lean);
 
@@ -142,6 +146,12 @@ TEST_F(TeleopInTmux, KeysChangeThePublishedCommandAndTheStatusLineShowsTheStack)
   Run(0.3);
   EXPECT_EQ(last_.desired_speed, 0.0);
   EXPECT_EQ(last_.desired_heading_rate, 0.0);
+  // No turn: a straight course through the board's position (BOARD_STATE x, y) along the desired heading.
+  ASSERT_EQ(last_.num_path_points, 2);
+  EXPECT_EQ(last_.path_x[0], 1.5);
+  EXPECT_EQ(last_.path_y[0], -2.0);
+  EXPECT_NEAR(std::atan2(last_.path_y[1] - last_.path_y[0], last_.path_x[1] - last_.path_x[0]),
+              last_.desired_heading, 1e-9);
   Keys("1");
   Run(0.3);
   EXPECT_EQ(last_.mode, +operator_command_t::MODE_DAMPING);

@@ -64,27 +64,19 @@ operator_command_t StandCommand(int64_t utime) {
 
 operator_command_t RadioMap::Stand(int64_t utime) {
   riding_ = false;
-  course_held_ = false;
+  course_.Drop();
   speed_ = 0.0;
   return StandCommand(utime);
 }
 
-// Heading alone does not hold a course: the drive gait's sway makes the board creep sideways of its mean heading
-// (0.54 m in a 30 s ride at 0.5 m/s on the lossy board), so a centred turn stick lays a straight path through the
-// board along the desired heading, and the controller's path follower holds the line. It is laid once when the
-// stick centres and kept unchanged (a changed path would restart the follower's progress); a turn drops it.
+// A centred turn stick holds a straight course through the board (csb/held_course.h), not the heading alone.
 void RadioMap::HoldCourse(double turn, const BoardPose& board, operator_command_t* c) {
-  if (!config_.hold_course || turn != 0.0) {
-    course_held_ = false;
-    return;
-  }
-  if (!course_held_) {
-    course_x_ = board.x, course_y_ = board.y;
-    course_held_ = true;
-  }
+  if (!config_.hold_course) return;
+  const std::optional<CourseLine> line = course_.Update(turn != 0.0, board, heading_);
+  if (!line) return;
   c->num_path_points = 2;
-  c->path_x = {course_x_, course_x_ + kHeldCourseLength * std::cos(heading_)};
-  c->path_y = {course_y_, course_y_ + kHeldCourseLength * std::sin(heading_)};
+  c->path_x = {line->x0, line->x1};
+  c->path_y = {line->y0, line->y1};
   c->path_closed = false;
 }
 

@@ -14,6 +14,7 @@
 
 #include <csb/operator_command_t.hpp>
 
+#include "csb/held_course.h"
 #include "radio_map_config.h"
 
 namespace csb::operator_radio {
@@ -28,17 +29,8 @@ struct RadioReading {
 
 enum class SwitchMode { kDamping, kStand, kRide };
 
-// The estimator's board pose (BOARD_STATE: world x, y in m, heading in rad): a ride starts from its heading and a
-// held course is laid through its position.
-struct BoardPose {
-  double x = 0.0;
-  double y = 0.0;
-  double heading = 0.0;
-};
-
-// A held course is a straight path this long ahead of the board: far beyond any ride, so its end (where the
-// controller would stop) is never near.
-inline constexpr double kHeldCourseLength = 10000.0;  // m
+using csb::BoardPose;  // the estimator's board pose (csb/held_course.h)
+using csb::kHeldCourseLength;
 
 // A stand command at utime: zero speed, every loop off, no path.
 operator_command_t StandCommand(int64_t utime);
@@ -88,8 +80,7 @@ class RadioMap {
   double speed_ = 0.0;    // m/s, the ramped desired speed
   double speed_limit_ = 0.0;
   double heading_ = 0.0;  // rad, unwrapped desired heading while riding
-  bool course_held_ = false;  // a straight course is laid (the turn stick centred since)
-  double course_x_ = 0.0, course_y_ = 0.0;  // m, world: where the held course starts
+  HeldCourse course_;     // the straight course of a centred turn stick
 };
 
 }  // namespace csb::operator_radio

@@ -50,7 +50,7 @@ class RawTerminal {
 
 class Teleop {
  public:
-  Teleop(lcm::LCM* lcm, csb::teleop::TeleopLimits limits) : lcm_(lcm), state_(limits) {
+  Teleop(lcm::LCM* lcm, csb::teleop::TeleopSettings settings) : lcm_(lcm), state_(settings) {
     lcm_->subscribe(csb::channel::kBoardState, &Teleop::OnBoard, this);
     for (const char* process : csb::channel::kStackProcesses)  // by name: heard from the first one (channels.h)
       lcm_->subscribe(std::string(csb::channel::kStatusPrefix) + process, &Teleop::OnStatus, this);
@@ -76,7 +76,7 @@ class Teleop {
       if ((fds[1].revents & POLLIN) && lcm_->handleTimeout(0) < 0) return 3;
       const int64_t now_us = csb::MonotonicMicros();
       if (now_us >= next_us || !running) {
-        Publish(state_.Command(CommandTime(now_us), (now_us - last_us) * 1e-6, heading_));
+        Publish(state_.Command(CommandTime(now_us), (now_us - last_us) * 1e-6, board_));
         last_us = now_us;
         next_us += period_us;
         if (next_us < now_us) next_us = now_us + period_us;
@@ -87,7 +87,7 @@ class Teleop {
         next_line_us = now_us + 100000;
       }
     }
-    csb::operator_command_t stand = state_.Command(CommandTime(csb::MonotonicMicros()), 0.0, heading_);
+    csb::operator_command_t stand = state_.Command(CommandTime(csb::MonotonicMicros()), 0.0, board_);
     stand.mode = csb::operator_command_t::MODE_STAND;
     Publish(stand);
     std::printf("\r\033[Kteleop: stand sent, leaving\n");
@@ -96,7 +96,7 @@ class Teleop {
 
  private:
   void OnBoard(const lcm::ReceiveBuffer*, const std::string&, const csb::board_state_t* msg) {
-    heading_ = msg->theta;
+    board_ = csb::BoardPose{msg->x, msg->y, msg->theta};
     board_utime_ = msg->utime;
     board_arrival_us_ = csb::MonotonicMicros();
     status_.OnBoard(*msg);
@@ -115,7 +115,7 @@ class Teleop {
   lcm::LCM* lcm_;
   csb::teleop::TeleopState state_;
   csb::teleop::StatusBoard status_;
-  std::optional<double> heading_;
+  std::optional<csb::BoardPose> board_;
   int64_t board_utime_ = -1, board_arrival_us_ = 0;
 };
 
@@ -123,13 +123,17 @@ class Teleop {
 
 int main(int argc, char** argv) {
   std::string lcm_url = csb::channel::kDefaultLcmUrl;
-  csb::teleop::TeleopLimits limits;
+  csb::teleop::TeleopSettings settings;
   CLI::App app{"teleop: ride from the keyboard (arrows/WASD, space stop, 1 damping, 2 stand, 3 ride, l lean, q quit)"};
   app.add_option("--lcm-url", lcm_url, "LCM URL")->capture_default_str();
-  app.add_option("--max-speed", limits.max_speed, "m/s")->capture_default_str()->check(CLI::Range(0.0, 1.5));
-  app.add_option("--speed-step", limits.speed_step, "m/s per key press")->capture_default_str()
+  app.add_option("--max-speed", settings.max_speed, "m/s")->capture_default_str()->check(CLI::Range(0.0, 1.5));
+  app.add_option("--speed-step", settings.speed_step, "m/s per key press")->capture_default_str()
       ->check(CLI::Range(0.01, 0.5));
+  bool heading_only = false;
+  app.add_flag("--heading-only", heading_only,
+               "with no turn, ride on the heading alone instead of holding a straight course through the board");
   if (const int rc = csb::ParseFlags(app, argc, argv); rc >= 0) return rc;
+  settings.hold_course = !heading_only;
   csb::Lcm lcm(lcm_url);
   if (!lcm.good()) {
     std::fprintf(stderr, "teleop: cannot open LCM at '%s'\n", lcm_url.c_str());
@@ -137,6 +141,6 @@ int main(int argc, char** argv) {
   }
   std::printf("teleop: arrows/WASD speed and turn, space stop, 1 damping, 2 stand, 3 ride, l lean, q quit\n");
   RawTerminal terminal;
-  Teleop teleop(&lcm, limits);
+  Teleop teleop(&lcm, settings);
   return teleop.Run();
 }

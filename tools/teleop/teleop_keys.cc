@@ -38,13 +38,13 @@ std::optional<Key> KeyDecoder::Feed(uint8_t byte) {
 
 bool TeleopState::Apply(Key key) {
   switch (key) {
-    case Key::kFaster: speed_ = std::min(limits_.max_speed, speed_ + limits_.speed_step); break;
-    case Key::kSlower: speed_ = std::max(0.0, speed_ - limits_.speed_step); break;
+    case Key::kFaster: speed_ = std::min(settings_.max_speed, speed_ + settings_.speed_step); break;
+    case Key::kSlower: speed_ = std::max(0.0, speed_ - settings_.speed_step); break;
     case Key::kLeft:
-      heading_rate_ = std::min(limits_.max_heading_rate, heading_rate_ + limits_.heading_rate_step);
+      heading_rate_ = std::min(settings_.max_heading_rate, heading_rate_ + settings_.heading_rate_step);
       break;
     case Key::kRight:
-      heading_rate_ = std::max(-limits_.max_heading_rate, heading_rate_ - limits_.heading_rate_step);
+      heading_rate_ = std::max(-settings_.max_heading_rate, heading_rate_ - settings_.heading_rate_step);
       break;
     case Key::kStop: speed_ = heading_rate_ = 0.0; break;
     case Key::kDamping: mode_ = operator_command_t::MODE_DAMPING; break;
@@ -56,22 +56,25 @@ bool TeleopState::Apply(Key key) {
   // Rounding keeps the steps exact after many presses (0.05 * 3 is not 0.15 in binary).
   speed_ = std::round(speed_ * 1000.0) / 1000.0;
   heading_rate_ = std::round(heading_rate_ * 1000.0) / 1000.0;
-  if (mode_ != operator_command_t::MODE_RIDE) riding_ = false;
+  if (mode_ != operator_command_t::MODE_RIDE) {
+    riding_ = false;
+    course_.Drop();
+  }
   return true;
 }
 
-operator_command_t TeleopState::Command(int64_t utime, double dt, std::optional<double> board_heading) {
+operator_command_t TeleopState::Command(int64_t utime, double dt, std::optional<BoardPose> board) {
   operator_command_t c{};
   c.utime = utime;
   c.num_path_points = 0;
   c.mode = mode_;
   if (mode_ != operator_command_t::MODE_RIDE) return c;
   if (!riding_) {
-    if (!board_heading) {  // nothing to ride on from yet
+    if (!board) {  // nothing to ride on from yet
       c.mode = operator_command_t::MODE_STAND;
       return c;
     }
-    heading_ = *board_heading;
+    heading_ = board->heading;
     riding_ = true;
   }
   heading_ += heading_rate_ * std::clamp(dt, 0.0, 0.1);
@@ -81,6 +84,13 @@ operator_command_t TeleopState::Command(int64_t utime, double dt, std::optional<
   c.desired_speed = speed_;
   c.desired_heading = heading_;
   c.desired_heading_rate = heading_rate_;
+  if (!settings_.hold_course || !board) return c;  // no pose to lay the course through: the heading alone
+  if (const std::optional<CourseLine> line = course_.Update(heading_rate_ != 0.0, *board, heading_)) {
+    c.num_path_points = 2;
+    c.path_x = {line->x0, line->x1};
+    c.path_y = {line->y0, line->y1};
+    c.path_closed = false;
+  }
   return c;
 }
 
