@@ -46,6 +46,7 @@ function(csb_add_gtest target)
   endif()
   add_executable(${target} ${arg_SOURCES})
   target_link_libraries(${target} PRIVATE ${arg_LIBS} GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temp_path.h and the like
   if(arg_DEFINES)
     target_compile_definitions(${target} PRIVATE ${arg_DEFINES})
   endif()

@@ -396,6 +396,7 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   process::ChildProcess radio(network_->InPc(Rt(15, {OPERATOR, "--lcm-url", kLcmUrl})), dir_ + "/operator.log");
   StatusListener bridge_status(network_->pc_namespace(), kLcmUrl, "STATUS_hw_bridge");
   StatusListener operator_status(network_->pc_namespace(), kLcmUrl, "STATUS_operator");
+  StatusListener controller_status(network_->pc_namespace(), kLcmUrl, "STATUS_controller");
   const std::vector<process::ChildProcess*> all = {&emulator, &bridge, &estimator, &controller, &radio};
 
   bool commanding = false;
@@ -419,6 +420,9 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   EXPECT_EQ(riding->detail, "radio: ride");
   ASSERT_TRUE(SleepWhileAlive(kRideSeconds * 0.5 + kStandAfterRideSeconds + 0.5, all)) << Logs();
   const auto standing = operator_status.Latest();
+  // The radio's every command was the controller's to take: the stand after the held course too (decoded over the
+  // course's command, it once kept the course's points and was refused, leaving the stand to the operator timeout).
+  const int64_t refused_commands = controller_status.Counter("operator_commands_invalid");
   const int64_t answer_p50 = bridge_status.Counter("answer_latency_p50_us");
   const int64_t answer_p99 = bridge_status.Counter("answer_latency_p99_us");
   const int64_t answer_max = bridge_status.Counter("answer_latency_max_us");
@@ -518,6 +522,7 @@ TEST_F(TwoHostHil, RidesAtHalfAMetrePerSecondOverTheRobotsProtocolThenStandsOnTh
   EXPECT_NEAR(sends_per_s, 2000, 100);
   ASSERT_TRUE(standing);
   EXPECT_EQ(standing->detail, "radio: stand") << "the switch to stand reached the operator";
+  EXPECT_EQ(refused_commands, 0) << "the controller refused radio commands as invalid";
   EXPECT_LE(robot_timeouts, 2u) << "the robot's own input timeout fired while the stack was up";
   if (HasFailure()) std::fputs(Logs().c_str(), stdout);
 }

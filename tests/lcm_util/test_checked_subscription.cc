@@ -62,6 +62,51 @@ TEST(CheckedDecode, AcceptsWellFormedMessagesWithArrays) {
   EXPECT_EQ(sout.counter_value[0], 7);
 }
 
+// Decoded in place over an earlier message, a message whose arrays are empty has empty arrays: lcm-gen's decode
+// leaves an array alone when its count is 0, and a command without a path after one with a path kept the old
+// points (the controller then refused it as inconsistent).
+TEST(CheckedDecode, AMessageDecodedOverAnEarlierOneKeepsNoneOfItsArrays) {
+  operator_command_t c{};
+  const auto with_path = Encode(Command(2)), without = Encode(Command(0));
+  ASSERT_TRUE(CheckedDecode(with_path.data(), static_cast<int>(with_path.size()), &c));
+  ASSERT_EQ(c.path_x.size(), 2u);
+  ASSERT_TRUE(CheckedDecode(without.data(), static_cast<int>(without.size()), &c));
+  EXPECT_EQ(c.num_path_points, 0);
+  EXPECT_TRUE(c.path_x.empty());
+  EXPECT_TRUE(c.path_y.empty());
+  ASSERT_TRUE(CheckedDecode(with_path.data(), static_cast<int>(with_path.size()), &c));
+  EXPECT_EQ(c.path_y, std::vector<double>(2, -2.5));
+
+  ground_truth_t t{};
+  t.nq = 3, t.nv = 2;
+  t.qpos.assign(3, 0.25);
+  t.qvel.assign(2, -1.0);
+  ground_truth_t no_state{};
+  ground_truth_t tout{};
+  const auto full = Encode(t), empty = Encode(no_state);
+  ASSERT_TRUE(CheckedDecode(full.data(), static_cast<int>(full.size()), &tout));
+  ASSERT_TRUE(CheckedDecode(empty.data(), static_cast<int>(empty.size()), &tout));
+  EXPECT_TRUE(tout.qpos.empty());
+  EXPECT_TRUE(tout.qvel.empty());
+
+  process_status_t s{};
+  s.process = "controller";
+  s.detail = "ok";
+  s.num_counters = 1;
+  s.counter_name = {"ticks"};
+  s.counter_value = {7};
+  process_status_t quiet = s;
+  quiet.num_counters = 0;
+  quiet.counter_name.clear();
+  quiet.counter_value.clear();
+  process_status_t sout{};
+  const auto counted = Encode(s), uncounted = Encode(quiet);
+  ASSERT_TRUE(CheckedDecode(counted.data(), static_cast<int>(counted.size()), &sout));
+  ASSERT_TRUE(CheckedDecode(uncounted.data(), static_cast<int>(uncounted.size()), &sout));
+  EXPECT_TRUE(sout.counter_name.empty());
+  EXPECT_TRUE(sout.counter_value.empty());
+}
+
 TEST(CheckedDecode, RefusesACountThatTheBytesCannotHold) {
   auto buf = Encode(Command(0));
   WriteInt32(buf.data() + buf.size() - 4, 1 << 30);  // claims a billion path points in a 77-byte message

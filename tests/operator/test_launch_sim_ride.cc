@@ -25,10 +25,13 @@
 #include <csb/ground_truth_t.hpp>
 #include <csb/motor_command_t.hpp>
 #include <csb/operator_command_t.hpp>
+#include <csb/process_status_t.hpp>
 
 #include "csb/channels.h"
+#include "csb/lcm_util/checked_subscription.h"
 #include "csb/monotonic_clock.h"
 #include "csb/process/child_process.h"
+#include "temp_path.h"
 
 namespace {
 
@@ -49,6 +52,10 @@ class StackObserver {
   double pelvis_z() const { return pelvis_z_; }
   int64_t truths() const { return truths_; }
   int8_t operator_mode() const { return operator_mode_; }
+  // The controller's own account (its heartbeat): operator commands it refused as invalid, and whether it went to
+  // damping on an operator's command (not for want of robot states once the simulator stopped).
+  int64_t invalid_operator_commands() const { return invalid_operator_commands_; }
+  bool damped_on_command() const { return damped_on_command_; }
   // From since_us on, the wall time (MonotonicMicros) of the first damping motor command is kept.
   void WatchDampingFrom(int64_t since_us) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -66,6 +73,7 @@ class StackObserver {
     lcm.subscribe(csb::channel::kGroundTruth, &StackObserver::OnTruth, this);
     lcm.subscribe(csb::channel::kMotorCommand, &StackObserver::OnMotorCommand, this);
     lcm.subscribe(csb::channel::kOperatorCommand, &StackObserver::OnOperatorCommand, this);
+    lcm.subscribe(std::string(csb::channel::kStatusPrefix) + "controller", &StackObserver::OnControllerStatus, this);
     while (!stop_) lcm.handleTimeout(20);
   }
   void OnTruth(const lcm::ReceiveBuffer*, const std::string&, const csb::ground_truth_t* t) {
@@ -82,11 +90,20 @@ class StackObserver {
   void OnOperatorCommand(const lcm::ReceiveBuffer*, const std::string&, const csb::operator_command_t* c) {
     operator_mode_ = c->mode;
   }
+  void OnControllerStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    csb::process_status_t s;
+    if (!csb::CheckedDecode(rbuf->data, static_cast<int>(rbuf->data_size), &s)) return;
+    if (s.state == csb::process_status_t::STATE_DAMPING && s.detail == "operator: damping") damped_on_command_ = true;
+    for (int i = 0; i < s.num_counters; ++i)
+      if (s.counter_name[i] == "operator_commands_invalid") invalid_operator_commands_ = s.counter_value[i];
+  }
 
   std::atomic<bool> stop_{false};
   std::atomic<double> board_speed_{0}, pelvis_z_{0};
   std::atomic<int64_t> truths_{0};
   std::atomic<int8_t> operator_mode_{-1};
+  std::atomic<int64_t> invalid_operator_commands_{0};
+  std::atomic<bool> damped_on_command_{false};
   std::mutex mutex_;
   int64_t damping_since_us_ = -1, first_damping_us_ = -1;
   std::thread thread_;
@@ -111,7 +128,7 @@ size_t Find(const std::string& log, const std::string& text, size_t from = 0) { 
 
 TEST(LaunchSimRide, TeleopKeysRideTheBoardThenCtrlCStopsTheStackInReverseOrderFromDamping) {
   if (std::system("tmux -V > /dev/null 2>&1") != 0) GTEST_SKIP() << "tmux is not installed (tools/setup)";
-  const std::string dir = ::testing::TempDir() + "launch_sim_ride_" + std::to_string(getpid());
+  const std::string dir = csb::test::TempPath("launch_sim_ride");
   ASSERT_EQ(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()), 0);
   const std::string launch_log = dir + "/launch.log";
   StackObserver stack;
@@ -160,6 +177,9 @@ TEST(LaunchSimRide, TeleopKeysRideTheBoardThenCtrlCStopsTheStackInReverseOrderFr
               stack.pelvis_z());
   EXPECT_EQ(stack.operator_mode(), +csb::operator_command_t::MODE_STAND) << Pane();
   EXPECT_GT(stack.pelvis_z(), standing_z - kFallDrop) << "Cassie fell after the stand key";
+  // Every command of the ride and the stand was the controller's to take: a command it refuses as invalid (a held
+  // course's path left over in a command without one) leaves the robot to the operator timeout.
+  EXPECT_EQ(stack.invalid_operator_commands(), 0) << "the controller refused the teleop's commands";
   std::system((Tmux() + " kill-server > /dev/null 2>&1").c_str());
 
   // Ctrl-C: damping commands first, then the processes in reverse order of their start.
@@ -171,6 +191,8 @@ TEST(LaunchSimRide, TeleopKeysRideTheBoardThenCtrlCStopsTheStackInReverseOrderFr
   EXPECT_EQ(code, 0) << log;
   const int64_t damping_us = stack.first_damping_us();
   ASSERT_GE(damping_us, 0) << "no damping motor command after Ctrl-C\n" << log;
+  EXPECT_TRUE(stack.damped_on_command()) << "the controller damped only when the simulator's states stopped, not on "
+                                            "the launcher's command\n" << log;
   std::printf("launch sim ride: Ctrl-C -> first damping motor command %.1f ms\n", (damping_us - interrupt_us) * 1e-3);
   const size_t damping = Find(log, "controller to damping");
   const size_t sim = Find(log, "stopped sim_bridge");

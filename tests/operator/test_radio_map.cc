@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "csb/controller/operator_command_gate.h"
+
 namespace csb::operator_radio {
 namespace {
 
@@ -235,6 +237,36 @@ TEST_F(RadioMapTest, StandingDropsTheCourseAndTheNextRideLaysItAgain) {
   EXPECT_EQ(stand.num_path_points, 0);
   Set(config_.channels.mode, 1.0);
   ExpectCourse(Update(), 4.0, 1.0, -0.5);
+}
+
+// Half-way along its course the board gets the same line moved on to start where the board is along it: the end,
+// where the controller would stop the board, stays at least half a course ahead.
+TEST_F(RadioMapTest, TheCourseMovesOnAlongItselfOnceTheBoardIsHalfWay) {
+  ExpectCourse(StartRiding(), 2.0, -3.0, 1.2);
+  const double along = 0.6 * kHeldCourseLength, beside = 0.05;  // m, and a little off the line to the left
+  board_ = BoardPose{2.0 + along * std::cos(1.2) - beside * std::sin(1.2),
+                     -3.0 + along * std::sin(1.2) + beside * std::cos(1.2), 1.2};
+  const operator_command_t c = Update();
+  ExpectCourse(c, 2.0 + along * std::cos(1.2), -3.0 + along * std::sin(1.2), 1.2);
+  board_->x += 1.0;
+  ExpectCourse(Update(), 2.0 + along * std::cos(1.2), -3.0 + along * std::sin(1.2), 1.2);
+}
+
+// Every command with a held course passes the controller's own content check (its limit on path coordinates is
+// 10 km from the origin): a course laid anywhere a ride goes, in any direction.
+TEST_F(RadioMapTest, HeldCoursesPassTheControllersOperatorGate) {
+  for (const BoardPose& pose : {BoardPose{0.0, 0.01, M_PI / 2}, BoardPose{0.01, 0.0, 0.0}, BoardPose{-0.01, 0.0, M_PI},
+                                BoardPose{2.0, -3.0, 1.2}, BoardPose{-5000.0, 8000.0, 2.0}}) {
+    RadioMap map(config_);
+    Set(config_.channels.mode, 0.0);
+    map.Update(&reading_, pose, 0.02, kUtime);
+    Set(config_.channels.mode, 1.0);
+    const operator_command_t c = map.Update(&reading_, pose, 0.02, kUtime);
+    ASSERT_EQ(c.num_path_points, 2);
+    EXPECT_EQ(controller::CheckOperatorContent(c, controller::OperatorLimits{}), controller::OperatorVerdict::kAccepted)
+        << "course from (" << pose.x << ", " << pose.y << ") along " << pose.heading << " to (" << c.path_x[1] << ", "
+        << c.path_y[1] << ")";
+  }
 }
 
 TEST_F(RadioMapTest, WithoutTheCourseHoldACentredStickHoldsTheHeadingAlone) {

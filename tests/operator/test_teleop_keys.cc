@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "csb/controller/operator_command_gate.h"
 #include "status_line.h"
 
 namespace csb::teleop {
@@ -108,9 +109,12 @@ TEST(TeleopKeys, NoTurnHoldsAStraightCourseThroughTheBoard) {
   t.Apply(Key::kStand);
   EXPECT_EQ(t.Command(61, 0.02, Pose(0.55, 2.1, -0.9)).num_path_points, 0);
   t.Apply(Key::kRide);
-  c = t.Command(62, 0.02, Pose(0.6, 3.0, 0.5));
+  c = t.Command(62, 0.02, Pose(M_PI / 2, 3.0, 0.5));  // north, just beside the origin
   ASSERT_EQ(c.num_path_points, 2);
   EXPECT_EQ(c.path_x[0], 3.0) << "a new ride, a new course";
+
+  EXPECT_EQ(controller::CheckOperatorContent(c, controller::OperatorLimits{}), controller::OperatorVerdict::kAccepted)
+      << "the controller takes the held course";
 
   TeleopSettings heading_only;
   heading_only.hold_course = false;

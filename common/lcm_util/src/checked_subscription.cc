@@ -69,4 +69,20 @@ bool CountsFit<process_status_t>(const uint8_t* data, int size) {
   return size - offset == 8 * n;
 }
 
+// The counts were checked against the bytes before the decode (CountsFit), so none is negative.
+void FitArraysToCounts(operator_command_t* m) {
+  m->path_x.resize(static_cast<size_t>(m->num_path_points));
+  m->path_y.resize(static_cast<size_t>(m->num_path_points));
+}
+
+void FitArraysToCounts(ground_truth_t* m) {
+  m->qpos.resize(static_cast<size_t>(m->nq));
+  m->qvel.resize(static_cast<size_t>(m->nv));
+}
+
+void FitArraysToCounts(process_status_t* m) {
+  m->counter_name.resize(static_cast<size_t>(m->num_counters));
+  m->counter_value.resize(static_cast<size_t>(m->num_counters));
+}
+
 }  // namespace csb::lcm_check

@@ -45,18 +45,32 @@ bool CountsFit<ground_truth_t>(const uint8_t* data, int size);
 template <>
 bool CountsFit<process_status_t>(const uint8_t* data, int size);
 
+// lcm-gen's decode (LCM 1.3.1) resizes a variable-length array only when its count is not zero, so a message decoded
+// in place over an earlier one keeps the earlier one's elements where its own count is 0: a command without a path
+// after one with a path carried the old points with a count of 0, and the controller refused it and every later one
+// as inconsistent (a stand or a damping command after a path ride). The arrays are cut to their counts after each
+// decode; shrinking never allocates.
+template <typename Message>
+void FitArraysToCounts(Message*) {}
+void FitArraysToCounts(operator_command_t* m);
+void FitArraysToCounts(ground_truth_t* m);
+void FitArraysToCounts(process_status_t* m);
+
 }  // namespace lcm_check
 
-// Decodes `data` into `msg` when it is a complete, plausible message of this type; never throws.
+// Decodes `data` into `msg` when it is a complete, plausible message of this type; never throws. `msg` may hold an
+// earlier message: what it holds afterwards is this one alone.
 template <typename Message>
 bool CheckedDecode(const void* data, int size, Message* msg) {
   if (size <= 0 || size > kMaxMessageBytes) return false;
   if (!lcm_check::CountsFit<Message>(static_cast<const uint8_t*>(data), size)) return false;
   try {
-    return msg->decode(data, 0, size) == size;
+    if (msg->decode(data, 0, size) != size) return false;
   } catch (const std::exception&) {
     return false;
   }
+  lcm_check::FitArraysToCounts(msg);
+  return true;
 }
 
 template <typename Message>
