@@ -17,6 +17,7 @@
 
 #include "csb/cassie_model/cassie_dynamics.h"
 #include "test_helpers.h"
+#include "temp_path.h"
 
 namespace csb::cassie_model {
 namespace {
@@ -35,9 +36,7 @@ MjModelPtr LoadFloatingUrdfInMujoco() {
   xml.replace(xml.rfind("</robot>"), 8, floating);
   // One file per process: ctest runs each case as a process of its own, in parallel, and a case reading the file
   // while another rewrites it read an empty document.
-  const std::string path = (std::filesystem::path(::testing::TempDir()) /
-                            ("cassie_reduced_floating_" + std::to_string(getpid()) + ".urdf"))
-                               .string();
+  const std::string path = csb::test::TempPath("cassie_reduced_floating.urdf");
   std::ofstream(path) << xml;
   std::string error;
   MjModelPtr m = LoadMjModel(path, &error);

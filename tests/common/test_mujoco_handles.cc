@@ -8,11 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include "temp_path.h"
+
 namespace csb {
 namespace {
 
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + std::to_string(getpid()) + "_" + name;
+  const std::string path = csb::test::TempPath(name);
   FILE* f = std::fopen(path.c_str(), "w");
   std::fputs(text.c_str(), f);
   std::fclose(f);

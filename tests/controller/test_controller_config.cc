@@ -1,6 +1,7 @@
 // The controller config loader on broken files: every refusal is a std::runtime_error that names the file and
 // the field, never a bare yaml-cpp message, and no value reaches an undefined conversion.
 #include "csb/controller/controller_config.h"
+#include "temp_path.h"
 
 #include <unistd.h>
 
@@ -19,7 +20,7 @@ std::string WriteEdited(const std::string& name, const std::function<void(YAML::
   YAML::Node cfg = YAML::LoadFile(CSB_CONTROLLER_CONFIG);
   cfg["urdf_path"] = std::string(CSB_MODEL_DIR) + "/cassie_reduced.urdf";
   edit(cfg);
-  const std::string path = ::testing::TempDir() + "controller_" + name + "_" + std::to_string(getpid()) + ".yaml";
+  const std::string path = csb::test::TempPath("controller_" + name + ".yaml");
   std::ofstream(path) << cfg << "\n";
   return path;
 }

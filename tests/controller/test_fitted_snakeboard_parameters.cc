@@ -8,12 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "csb/controller/controller_config.h"
+#include "temp_path.h"
 
 namespace csb::controller {
 namespace {
 
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + std::to_string(getpid()) + "_" + name;
+  const std::string path = csb::test::TempPath(name);
   std::ofstream(path) << text;
   return path;
 }

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "csb/hw_bridge/can_transport.h"
+#include "temp_path.h"
 
 namespace csb::robot_emulator {
 namespace {
@@ -26,7 +27,7 @@ int Connect(const std::string& path) {
 }
 
 TEST(BoardFrameSink, HwBridgeDecodesTheSamplesItWrites) {
-  const std::string path = ::testing::TempDir() + "board_sink_" + std::to_string(getpid()) + ".sock";
+  const std::string path = csb::test::TempPath("board_sink.sock");
   std::string error;
   std::optional<BoardFrameSink> sink = BoardFrameSink::ListenUnix(path, &error);
   ASSERT_TRUE(sink) << error;

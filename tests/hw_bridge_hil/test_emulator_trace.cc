@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "trace_csv.h"
+#include "temp_path.h"
 
 namespace csb::robot_emulator {
 namespace {
@@ -21,7 +22,7 @@ TEST(EmulatorTrace, KeepsItsCapacityAndWritesCsvTheHilTestReads) {
   trace.Record(row);
   EXPECT_EQ(trace.size(), 2u);
   EXPECT_EQ(trace.dropped(), 1u);
-  const std::string path = ::testing::TempDir() + "trace_" + std::to_string(getpid()) + ".csv";
+  const std::string path = csb::test::TempPath("trace.csv");
   std::string error;
   ASSERT_TRUE(trace.WriteCsv(path, &error)) << error;
   hil::TraceTable table;

@@ -1,5 +1,6 @@
 // The latency histogram's percentiles against the exact ones of known samples, at its bin resolution.
 #include "csb/lcm_util/latency_histogram.h"
+#include "temp_path.h"
 
 #include <unistd.h>
 
@@ -61,7 +62,7 @@ TEST(LatencyHistogram, BeyondTheLastBinTheMaximumIsKept) {
 TEST(LatencyHistogram, CsvHasTheNonEmptyBinsAndCountsAddUp) {
   LatencyHistogram h;
   for (int64_t us : {3, 3, 250, 2100, 70000}) h.Record(us);
-  const std::string path = ::testing::TempDir() + "latency_" + std::to_string(getpid()) + ".csv";
+  const std::string path = csb::test::TempPath("latency.csv");
   ASSERT_TRUE(h.WriteCsv(path));
   std::ifstream in(path);
   std::string line;

@@ -22,6 +22,8 @@
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/monotonic_clock.h>
 
+#include "temp_path.h"
+
 namespace csb {
 namespace {
 
@@ -54,7 +56,7 @@ class CpuLoad {
 // stderr into a file for the scope, read back by text().
 class CapturedStderr {
  public:
-  CapturedStderr() : path_(testing::TempDir() + "lcm_teardown_stderr_" + std::to_string(getpid()) + ".txt") {
+  CapturedStderr() : path_(csb::test::TempPath("lcm_teardown_stderr.txt")) {
     std::fflush(stderr);
     saved_ = dup(STDERR_FILENO);
     std::FILE* f = std::fopen(path_.c_str(), "w");

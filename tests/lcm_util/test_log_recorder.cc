@@ -16,6 +16,8 @@
 #include <csb/lcm_util/lcm_handle.h>
 #include <csb/lcm_util/log_recorder.h>
 
+#include "temp_path.h"
+
 namespace csb {
 namespace {
 
@@ -33,7 +35,7 @@ std::map<std::string, std::vector<std::string>> ReadLog(const std::string& path)
 }
 
 TEST(LogRecorder, RecordsEveryMessageOfTheStackFromTheFirstOnAndOtherChannelsOnce) {
-  const std::string path = ::testing::TempDir() + "log_recorder_" + std::to_string(getpid()) + ".lcmlog";
+  const std::string path = csb::test::TempPath("log_recorder.lcmlog");
   csb::Lcm recorder_lcm(channel::kDefaultLcmUrl), publisher(channel::kDefaultLcmUrl);
   ASSERT_TRUE(recorder_lcm.good() && publisher.good());
   std::string error;

@@ -11,6 +11,8 @@
 
 #include <csb/process/child_process.h>
 
+#include "temp_path.h"
+
 namespace csb::process {
 namespace {
 
@@ -22,7 +24,7 @@ TEST(ChildProcess, AMissingBinaryIsNotStarted) {
 }
 
 TEST(ChildProcess, AFileThatIsNotExecutableIsNotStarted) {
-  const std::string path = ::testing::TempDir() + "child_process_data_" + std::to_string(getpid());
+  const std::string path = csb::test::TempPath("child_process_data");
   std::ofstream(path) << "not a program\n";
   chmod(path.c_str(), 0644);
   ChildProcess p({path});
@@ -46,7 +48,7 @@ TEST(ChildProcess, ASignalledChildReports128PlusTheSignal) {
 }
 
 TEST(ChildProcess, OutputGoesToTheLog) {
-  const std::string log = ::testing::TempDir() + "child_process_" + std::to_string(getpid()) + ".log";
+  const std::string log = csb::test::TempPath("child_process.log");
   {
     ChildProcess p({"/bin/sh", "-c", "echo out; echo err >&2"}, log);
     ASSERT_EQ(p.Wait(10), 0);

@@ -15,6 +15,8 @@
 #include <csb/process/child_process.h>
 #include <csb/process_status_t.hpp>
 
+#include "temp_path.h"
+
 namespace csb {
 namespace {
 
@@ -44,7 +46,7 @@ TEST_P(StopSignals, TheProcessExitsZero) {
   ASSERT_TRUE(lcm.good());
   StatusCount status;
   lcm.subscribe(std::string(channel::kStatusPrefix) + c.name, &StatusCount::On, &status);
-  const std::string log = ::testing::TempDir() + std::string("stop_") + c.name + "_" + std::to_string(c.signal) + ".log";
+  const std::string log = csb::test::TempPath(std::string("stop_") + c.name + "_" + std::to_string(c.signal) + ".log");
   process::ChildProcess child(c.argv, log);
   ASSERT_TRUE(child.started()) << c.argv[0];
   HandleFor(&lcm, 10.0, [&] { return status.received > 0; });

@@ -28,6 +28,8 @@
 #include <csb/motor_command_t.hpp>
 #include <csb/process/child_process.h>
 
+#include "temp_path.h"
+
 namespace csb {
 namespace {
 
@@ -45,7 +47,7 @@ struct ScenarioRun {
 
 ScenarioRun RunScenario(const std::string& name, const std::vector<std::string>& extra) {
   ScenarioRun run;
-  run.out = ::testing::TempDir() + "faults_" + name + "_" + std::to_string(getpid());
+  run.out = csb::test::TempPath("faults_" + name);
   std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", run.out, "--overwrite", "--no-plots", "--quiet",
                                    "--no-log"};
   argv.insert(argv.end(), extra.begin(), extra.end());
@@ -170,8 +172,7 @@ std::string ControllerConfigWithCompensation(bool enabled) {
   YAML::Node cfg = YAML::LoadFile(CSB_CONTROLLER_CONFIG);
   cfg["urdf_path"] = std::string(CSB_MODEL_DIR) + "/cassie_reduced.urdf";
   cfg["delay_compensation"]["enabled"] = enabled;
-  const std::string path = ::testing::TempDir() + "controller_compensation_" + (enabled ? "on_" : "off_") +
-                           std::to_string(getpid()) + ".yaml";
+  const std::string path = csb::test::TempPath(std::string("controller_compensation_") + (enabled ? "on" : "off") + ".yaml");
   std::ofstream(path) << cfg << "\n";
   return path;
 }
@@ -320,7 +321,7 @@ struct KillRestart {
 
 KillRestart KillAndRestart(const std::string& victim) {
   KillRestart r;
-  const std::string dir = ::testing::TempDir() + "faults_kill_" + victim + "_" + std::to_string(getpid());
+  const std::string dir = csb::test::TempPath("faults_kill_" + victim);
   csb::Lcm lcm(channel::kDefaultLcmUrl);
   EXPECT_TRUE(lcm.good());
   LoopObserver observer(&lcm);

@@ -17,6 +17,8 @@
 #include <csb/lcm_util/status_publisher.h>
 #include <csb/process/child_process.h>
 
+#include "temp_path.h"
+
 namespace csb {
 namespace {
 
@@ -94,7 +96,7 @@ TEST(NetworkExposure, TheDefaultLcmUrlIsMulticastWithTtlZero) {
 TEST(NetworkExposure, EveryDatagramOfTheProcessesLeavesWithTtlZero) {
   GroupListener listener;
   ASSERT_TRUE(listener.ok()) << "cannot join the LCM group";
-  const std::string dir = ::testing::TempDir() + "exposure_" + std::to_string(getpid());
+  const std::string dir = csb::test::TempPath("exposure");
   process::ChildProcess estimator({CSB_ESTIMATOR_BIN}, dir + "_estimator.log");
   // Long enough for a slow start on a loaded machine (the controller parses its model first).
   process::ChildProcess controller({CSB_CONTROLLER_BIN, "--duration", "4"}, dir + "_controller.log");
@@ -113,7 +115,7 @@ TEST(NetworkExposure, EveryDatagramOfTheProcessesLeavesWithTtlZero) {
 TEST(NetworkExposure, ANonZeroTtlIsSeenWhenAsked) {
   GroupListener listener;
   ASSERT_TRUE(listener.ok()) << "cannot join the LCM group";
-  const std::string dir = ::testing::TempDir() + "exposure_ttl1_" + std::to_string(getpid());
+  const std::string dir = csb::test::TempPath("exposure_ttl1");
   process::ChildProcess controller(
       {CSB_CONTROLLER_BIN, "--duration", "4", "--lcm-url", "mpudpm://239.255.76.67:7667?ttl=1"}, dir + "_controller.log");
   const std::map<int, int> counts = listener.TtlCounts(3.5);

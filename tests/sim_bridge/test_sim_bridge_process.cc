@@ -23,6 +23,7 @@
 
 #include <csb/process/child_process.h>
 #include "joint_pd_hold.h"
+#include "temp_path.h"
 
 namespace csb {
 namespace {
@@ -119,7 +120,7 @@ RunRecord RunSim(const std::vector<std::string>& extra, bool send_nan_first = fa
   csb::Lcm lcm(kUrl);
   EXPECT_TRUE(lcm.good());
   Client client(&lcm, &rec, send_nan_first, answer_lag);
-  const std::string log = ::testing::TempDir() + "sim_bridge_" + std::to_string(getpid()) + ".log";
+  const std::string log = csb::test::TempPath("sim_bridge.log");
   std::vector<std::string> argv = {CSB_SIM_BRIDGE, "--lockstep", "--lcm-url", kUrl};
   argv.insert(argv.end(), extra.begin(), extra.end());
   ChildProcess sim(argv, log);
@@ -205,14 +206,14 @@ struct StartupResult {
 };
 
 StartupResult StartAndWait(const std::vector<std::string>& argv, const std::string& name) {
-  const std::string log = ::testing::TempDir() + std::to_string(getpid()) + "_" + name + ".log";
+  const std::string log = csb::test::TempPath(name + ".log");
   ChildProcess p(argv, log);
   const int code = p.Wait(20);
   return {code, ReadFile(log)};
 }
 
 std::string WriteTempFile(const std::string& name, const char* text) {
-  const std::string path = ::testing::TempDir() + std::to_string(getpid()) + "_" + name;
+  const std::string path = csb::test::TempPath(name);
   FILE* f = fopen(path.c_str(), "w");
   fputs(text, f);
   fclose(f);

@@ -21,6 +21,7 @@
 
 #include <csb/process/child_process.h>
 #include "joint_pd_hold.h"
+#include "temp_path.h"
 
 namespace csb {
 namespace {
@@ -128,7 +129,7 @@ TEST(SimBridgeViewer, ScreenshotShowsCassieStandingOnTheBoard) {
   csb::Lcm lcm(kUrl);
   ASSERT_TRUE(lcm.good());
   HoldingClient client(&lcm);
-  const std::string dir = ::testing::TempDir() + "viewer_" + std::to_string(getpid());
+  const std::string dir = csb::test::TempPath("viewer");
   ASSERT_EQ(Shell("mkdir -p " + dir), 0);
   const std::string log = dir + "/sim_bridge.log", png = dir + "/screenshot.png", ppm = dir + "/screenshot.ppm";
   ChildProcess sim({CSB_SIM_BRIDGE, "--viewer", "--lockstep", "--no-noise", "--duration", "0.25", "--give-up", "90",

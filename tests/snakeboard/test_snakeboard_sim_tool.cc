@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "csv_writer.h"
+#include "temp_path.h"
 
 namespace csb::snakeboard {
 namespace {
@@ -30,12 +31,8 @@ Result RunSim(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
-std::string TempPath(const char* name) {
-  return testing::TempDir() + "/" + std::to_string(::getpid()) + "_" + name;
-}
-
 TEST(SnakeboardSimTool, WritesACsvWithTheHeaderAndPrintsASummary) {
-  const std::string csv = TempPath("parking.csv");
+  const std::string csv = csb::test::TempPath("parking.csv");
   const Result r = RunSim("--gait parking --duration 6.283185307 --dt 0.002 --csv " + csv);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("displacement"), std::string::npos) << r.output;
@@ -75,7 +72,7 @@ TEST(SnakeboardSimTool, BadFlagsExitNonZeroWithAMessage) {
 
 // A board held straight, coasting from 1 m/s with Crr 0.01: 1 - 0.0981 * 5 = 0.5095 m/s after 5 s, along +x.
 TEST(SnakeboardSimTool, RollingResistanceFlagSlowsACoastingBoard) {
-  const std::string csv = TempPath("coast.csv");
+  const std::string csv = csb::test::TempPath("coast.csv");
   const Result r = RunSim("--a 0,0,0 --duration 5 --rolling-resistance 0.01 --initial 0,0,0,1,0,0 --csv " + csv);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(csv);
@@ -101,7 +98,7 @@ TEST(SnakeboardSimTool, ReachingTheSingularConfigurationExitsWithTheTime) {
 }
 
 TEST(SnakeboardSimTool, PlotWritesAPng) {
-  const std::string png = TempPath("rotate.png");
+  const std::string png = csb::test::TempPath("rotate.png");
   const Result r = RunSim("--gait rotate --duration 6.3 --plot " + png);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(png, std::ios::binary);

@@ -12,6 +12,8 @@
 
 #include <csb/process/child_process.h>
 
+#include "temp_path.h"
+
 namespace csb {
 
 struct ScenarioRun {
@@ -26,7 +28,7 @@ inline ScenarioRun RunScenario(const std::string& prefix, const std::string& nam
                                const std::vector<std::string>& extra) {
   static int count = 0;
   ScenarioRun run;
-  run.out = ::testing::TempDir() + prefix + "_" + name + "_" + std::to_string(getpid()) + "_" + std::to_string(count++);
+  run.out = csb::test::TempPath(prefix + "_" + name + "_" + std::to_string(count++));
   std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", run.out, "--overwrite", "--no-plots", "--no-log",
                                    "--quiet"};
   argv.insert(argv.end(), extra.begin(), extra.end());

@@ -18,6 +18,8 @@
 
 #include <csb/process/child_process.h>
 
+#include "temp_path.h"
+
 namespace csb {
 namespace {
 
@@ -39,7 +41,7 @@ std::vector<std::string> Lines(const std::string& path) {
 }
 
 ReportedRun RunVelocity(const std::string& tag, const std::string& lcm_url) {
-  const std::string out = ::testing::TempDir() + "determinism_" + tag + "_" + std::to_string(getpid());
+  const std::string out = csb::test::TempPath("determinism_" + tag);
   process::ChildProcess runner({CSB_SCENARIO, "velocity", "--duration", "2", "--seed", "3", "--out", out,
                                 "--overwrite", "--no-plots", "--no-log", "--quiet", "--lcm-url", lcm_url},
                                out + ".log");

@@ -23,6 +23,8 @@
 #include <csb/process/child_process.h>
 #include <csb/process_status_t.hpp>
 
+#include "temp_path.h"
+
 namespace csb {
 namespace {
 
@@ -57,7 +59,7 @@ class MissionLive : public ::testing::Test {
   // last datagrams (the mission's stand commands) unhandled when the process is gone.
   void DrainSent() { HandleUntil(0.5, [] { return false; }); }
   std::string File(const std::string& tag) const {
-    return ::testing::TempDir() + "mission_live_" + tag + "_" + std::to_string(getpid());
+    return csb::test::TempPath("mission_live_" + tag);
   }
   std::string WriteSpec(const std::string& tag, const std::string& text) const {
     const std::string path = File(tag) + ".yaml";

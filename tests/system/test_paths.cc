@@ -15,6 +15,8 @@
 
 #include <csb/process/child_process.h>
 
+#include "temp_path.h"
+
 namespace csb {
 namespace {
 
@@ -25,7 +27,7 @@ struct SpecRun {
 };
 
 SpecRun RunSpec(const std::string& spec, const std::string& tag) {
-  const std::string out = ::testing::TempDir() + "paths_" + tag + "_" + std::to_string(getpid());
+  const std::string out = csb::test::TempPath("paths_" + tag);
   process::ChildProcess runner({CSB_SCENARIO, "--spec", spec, "--out", out, "--no-plots", "--no-log", "--quiet"},
                                out + ".log");
   SpecRun r;
@@ -37,7 +39,7 @@ SpecRun RunSpec(const std::string& spec, const std::string& tag) {
 }
 
 std::string WriteSpec(const std::string& tag, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "paths_" + tag + "_" + std::to_string(getpid()) + ".yaml";
+  const std::string path = csb::test::TempPath("paths_" + tag + ".yaml");
   std::ofstream(path) << text;
   return path;
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "report_directory.h"
+#include "temp_path.h"
 
 namespace csb::scenario {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string FreshDir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "report_dir_" + name + "_" + std::to_string(getpid());
+  const std::string d = csb::test::TempPath("report_dir_" + name);
   fs::remove_all(d);
   return d;
 }

@@ -17,6 +17,7 @@
 #include "run_metrics.h"
 #include "timeseries_csv.h"
 #include "scenario_runner.h"
+#include "temp_path.h"
 
 namespace csb::scenario {
 namespace {
@@ -230,7 +231,7 @@ std::string Printed(const char* format, double v) {
 }
 
 TEST(RunMetrics, EachRowTakesTheEstimateCommandAndDebugOfItsOwnSample) {
-  const std::string csv = ::testing::TempDir() + "paired_rows_" + std::to_string(getpid()) + ".csv";
+  const std::string csv = csb::test::TempPath("paired_rows.csv");
   MetricsAccumulator m(Velocity(1.0));
   ASSERT_TRUE(m.OpenCsv(csv));
   PlayAhead(&m, 2000, 20 * 40);  // the command of the row at 0.4 s is lost
@@ -262,7 +263,7 @@ TEST(RunMetrics, EachRowTakesTheEstimateCommandAndDebugOfItsOwnSample) {
 }
 
 TEST(RunMetrics, RowsWhoseEstimatesNeverCameHaveEmptyCellsAndNoEstimatorFigures) {
-  const std::string csv = ::testing::TempDir() + "unpaired_rows_" + std::to_string(getpid()) + ".csv";
+  const std::string csv = csb::test::TempPath("unpaired_rows.csv");
   MetricsAccumulator m(Velocity(1.0));
   ASSERT_TRUE(m.OpenCsv(csv));
   Play(&m, 0, 1.0, 0.5);  // truth, commands and debug, no estimate

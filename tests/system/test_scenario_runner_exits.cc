@@ -13,6 +13,8 @@
 
 #include <csb/process/child_process.h>
 
+#include "temp_path.h"
+
 namespace csb {
 namespace {
 
@@ -25,7 +27,7 @@ struct Outcome {
 };
 
 std::string Scratch(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "runner_" + name + "_" + std::to_string(getpid());
+  const std::string d = csb::test::TempPath("runner_" + name);
   fs::remove_all(d);
   return d;
 }
@@ -75,7 +77,7 @@ TEST(ScenarioRunner, BadFlagsExitTwo) {
 // A model variation the runner cannot use is refused before anything runs, naming the file and the key.
 TEST(ScenarioRunner, ABadVariationExitsTwo) {
   const std::string out = Scratch("variation");
-  const std::string bad = ::testing::TempDir() + "variation_bad_" + std::to_string(getpid()) + ".yaml";
+  const std::string bad = csb::test::TempPath("variation_bad.yaml");
   std::ofstream(bad) << "pad_friction: 7\n";
   const Outcome range = RunRunner({"stand", "--variation", bad, "--out", out}, out + ".log");
   EXPECT_EQ(range.rc, 2) << range.output;

@@ -19,6 +19,7 @@
 #include <csb/process/child_process.h>
 
 #include "scenario_bounds.h"
+#include "temp_path.h"
 
 namespace csb {
 namespace {
@@ -27,7 +28,7 @@ namespace {
 // 1 fell). CSB_TEST_CONTROLLER_CONFIG, when set, runs every case with that controller config instead: how these
 // tests are shown to fail against a broken controller (docs/tools.md, "Acceptance tests").
 YAML::Node RunScenario(const std::string& name, const std::vector<std::string>& extra = {}) {
-  const std::string out = ::testing::TempDir() + "scenario_" + name + "_" + std::to_string(getpid());
+  const std::string out = csb::test::TempPath("scenario_" + name);
   std::vector<std::string> argv = {CSB_SCENARIO, name, "--out", out, "--overwrite", "--no-plots", "--no-log",
                                    "--quiet"};
   argv.insert(argv.end(), extra.begin(), extra.end());
