@@ -42,7 +42,7 @@ TEST(FittedSnakeboardParameters, BadFilesAreErrorsNamingTheFileAndLeaveTheConfig
     const double before = c.ride.half_axle_distance;
     const std::string path = WriteFile(name, text);
     const std::string error = ApplyFittedSnakeboardParameters(path, &c);
-    EXPECT_NE(error.find(name), std::string::npos) << name << ": " << error;
+    EXPECT_NE(error.find(path), std::string::npos) << name << ": " << error;
     EXPECT_DOUBLE_EQ(c.ride.half_axle_distance, before) << name;
   }
   ControllerConfig c = LoadControllerConfig(CSB_CONTROLLER_CONFIG);
