@@ -43,12 +43,17 @@ class HeldCourse {
       return std::nullopt;
     }
     if (!held_) {
-      x0_ = board.x, y0_ = board.y;
-      cos_ = std::cos(heading), sin_ = std::sin(heading);
+      x0_ = board.x;
+      y0_ = board.y;
+      cos_ = std::cos(heading);
+      sin_ = std::sin(heading);
       held_ = true;
     }
     const double along = (board.x - x0_) * cos_ + (board.y - y0_) * sin_;
-    if (along > 0.5 * kHeldCourseLength) x0_ += along * cos_, y0_ += along * sin_;
+    if (along > 0.5 * kHeldCourseLength) {  // the same line, starting where the board is along it
+      x0_ += along * cos_;
+      y0_ += along * sin_;
+    }
     return CourseLine{x0_, y0_, x0_ + kHeldCourseLength * cos_, y0_ + kHeldCourseLength * sin_};
   }
   // A stand (or the end of a ride): the next ride lays a new course.
