@@ -151,7 +151,7 @@ double RidePlanner::SwayShare() const {
 // whatever its speed, at a rate growing with a_r a_p w^2; a negative amplitude of the forward gait would be only
 // the same gait half a period later. The pad's half swing a_p is held to the no-slip limit, the rotor to the
 // hip-yaw range left by the steering; past the pad's limit the thrust keeps growing through the rotor.
-RidePlanner::Gait RidePlanner::ShapeGait(double a, double c, double speed, double w) const {
+RidePlanner::Gait RidePlanner::ShapeGait(double a, double c, double speed, double w, bool braking) const {
   const double room = std::max(0.0, s_.hip_yaw_limit - std::fabs(c));
   Gait g;
   // The rotor's yaw reaction reaches the board through the feet's grip on the pads: its angular acceleration
@@ -163,7 +163,7 @@ RidePlanner::Gait RidePlanner::ShapeGait(double a, double c, double speed, doubl
   const double rocking_limit = budget / (s_.board_yaw_per_rotor * w * std::max(std::fabs(speed), 1e-3));
   g.rotor = std::min({std::fabs(a), s_.rotor_amplitude_max, room, s_.rotor_acceleration_max / (w * w), rocking_limit});
   // Hips: the swinging pad's leg turns by 2 a_p - a_r, the other leg by -a_r (its pad stays at the offset).
-  const double pad_limit = a * speed < 0.0 ? s_.brake_pad_amplitude_max : s_.pad_amplitude_max;
+  const double pad_limit = braking ? s_.brake_pad_amplitude_max : s_.pad_amplitude_max;
   const double pad_max = std::max(0.0, std::min({NoSlipAmplitude(speed, budget), pad_limit, 0.5 * (room + g.rotor)}));
   g.pad = std::clamp(a, -pad_max, pad_max);
   const double swing = 2.0 * std::fabs(g.pad) - g.rotor;
@@ -212,7 +212,10 @@ void RidePlanner::Update(int64_t utime, bool riding, bool command_fresh, const B
   amplitude_ += std::clamp(a_target - amplitude_, -s_.amplitude_rate * dt, s_.amplitude_rate * dt);
   const double w = Frequency(b.speed);
   phase_ = std::fmod(phase_ + w * dt, 2.0 * M_PI);
-  const Gait gait = ShapeGait(amplitude_, c, b.speed, w);
+  // Braking: the gait's thrust against the asked direction of travel, or, asked to stop, against the motion. Not
+  // the measured speed's sign alone: a board jittering back and forth near rest on slipping feet is not braked.
+  const double asked = std::fabs(desired_speed) > 1e-3 ? desired_speed : b.speed;
+  const Gait gait = ShapeGait(amplitude_, c, b.speed, w, speed_loop && amplitude_ * asked < 0.0);
   sway_.Update(Eigen::Vector2d(b.xd, b.yd), phase_, w, dt);
   const SwayReference sway = sway_.Reference(s_.com_height, kGravity, SwayShare());
   ref->sway_offset = sway.offset;

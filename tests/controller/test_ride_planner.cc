@@ -206,6 +206,14 @@ TEST_F(RidePlannerTest, BrakingSwingHasItsOwnLimit) {
   board_.speed = board_.yd = -0.3;  // riding backwards the same command drives: the driving limit again
   Run(0.1);
   EXPECT_NEAR(debug_.pad_amplitude, -settings_.pad_amplitude_max, 1e-12);
+  // Asked forward and driving forward, a board kicked backwards on slipping feet is not braked: the driving limit.
+  cmd_.desired_speed = 1.5;
+  Run(3.0);
+  ASSERT_GT(debug_.amplitude, 0.0);
+  board_.speed = board_.yd = -0.15;
+  Run(0.01);
+  ASSERT_GT(debug_.amplitude, 0.0);
+  EXPECT_NEAR(debug_.pad_amplitude, settings_.pad_amplitude_max, 1e-12);
 }
 
 TEST_F(RidePlannerTest, GaitIsFasterAtSpeed) {

@@ -58,7 +58,8 @@ class RidePlanner {
   struct Gait {
     double rotor = 0, pad = 0, front = 0, back = 0;
   };
-  Gait ShapeGait(double a, double c, double speed, double w) const;
+  // braking: the swing is held to brake_pad_amplitude_max instead of pad_amplitude_max.
+  Gait ShapeGait(double a, double c, double speed, double w, bool braking) const;
   double NoSlipAmplitude(double speed, double budget) const;
   double SwingBudget(double speed, double c) const;
   double Frequency(double speed) const;
