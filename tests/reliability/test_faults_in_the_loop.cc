@@ -172,7 +172,8 @@ std::string ControllerConfigWithCompensation(bool enabled) {
   YAML::Node cfg = YAML::LoadFile(CSB_CONTROLLER_CONFIG);
   cfg["urdf_path"] = std::string(CSB_MODEL_DIR) + "/cassie_reduced.urdf";
   cfg["delay_compensation"]["enabled"] = enabled;
-  const std::string path = csb::test::TempPath(std::string("controller_compensation_") + (enabled ? "on" : "off") + ".yaml");
+  const std::string path =
+      csb::test::TempPath(std::string("controller_compensation_") + (enabled ? "on" : "off") + ".yaml");
   std::ofstream(path) << cfg << "\n";
   return path;
 }
