@@ -33,6 +33,30 @@ operator_command_t Command(int points) {
   return c;
 }
 
+ground_truth_t Truth(int nq, int nv) {
+  ground_truth_t t{};
+  t.nq = nq, t.nv = nv;
+  t.qpos.assign(nq, 0.25);
+  t.qvel.assign(nv, -1.0);
+  return t;
+}
+
+// A controller heartbeat with `counters` counters, each "ticks" = 7.
+process_status_t Status(int counters) {
+  process_status_t s{};
+  s.process = "controller";
+  s.detail = "ok";
+  s.num_counters = counters;
+  s.counter_name.assign(counters, "ticks");
+  s.counter_value.assign(counters, 7);
+  return s;
+}
+
+template <typename Message>
+bool Decode(const std::vector<uint8_t>& buf, Message* out) {
+  return CheckedDecode(buf.data(), static_cast<int>(buf.size()), out);
+}
+
 TEST(CheckedDecode, AcceptsWellFormedMessagesWithArrays) {
   const auto buf = Encode(Command(3));
   operator_command_t out{};
@@ -40,25 +64,13 @@ TEST(CheckedDecode, AcceptsWellFormedMessagesWithArrays) {
   EXPECT_EQ(out.num_path_points, 3);
   EXPECT_EQ(out.path_y[2], -2.5);
 
-  ground_truth_t t{};
-  t.nq = 48, t.nv = 44;
-  t.qpos.assign(48, 0.25);
-  t.qvel.assign(44, -1.0);
-  const auto tb = Encode(t);
   ground_truth_t tout{};
-  ASSERT_TRUE(CheckedDecode(tb.data(), static_cast<int>(tb.size()), &tout));
+  ASSERT_TRUE(Decode(Encode(Truth(48, 44)), &tout));
   EXPECT_EQ(tout.nv, 44);
   EXPECT_EQ(tout.qvel[43], -1.0);
 
-  process_status_t s{};
-  s.process = "controller";
-  s.detail = "ok";
-  s.num_counters = 1;
-  s.counter_name = {"ticks"};
-  s.counter_value = {7};
-  const auto sb = Encode(s);
   process_status_t sout{};
-  ASSERT_TRUE(CheckedDecode(sb.data(), static_cast<int>(sb.size()), &sout));
+  ASSERT_TRUE(Decode(Encode(Status(1)), &sout));
   EXPECT_EQ(sout.counter_value[0], 7);
 }
 
@@ -67,42 +79,25 @@ TEST(CheckedDecode, AcceptsWellFormedMessagesWithArrays) {
 // points (the controller then refused it as inconsistent).
 TEST(CheckedDecode, AMessageDecodedOverAnEarlierOneKeepsNoneOfItsArrays) {
   operator_command_t c{};
-  const auto with_path = Encode(Command(2)), without = Encode(Command(0));
-  ASSERT_TRUE(CheckedDecode(with_path.data(), static_cast<int>(with_path.size()), &c));
+  const auto with_path = Encode(Command(2));
+  ASSERT_TRUE(Decode(with_path, &c));
   ASSERT_EQ(c.path_x.size(), 2u);
-  ASSERT_TRUE(CheckedDecode(without.data(), static_cast<int>(without.size()), &c));
+  ASSERT_TRUE(Decode(Encode(Command(0)), &c));
   EXPECT_EQ(c.num_path_points, 0);
   EXPECT_TRUE(c.path_x.empty());
   EXPECT_TRUE(c.path_y.empty());
-  ASSERT_TRUE(CheckedDecode(with_path.data(), static_cast<int>(with_path.size()), &c));
+  ASSERT_TRUE(Decode(with_path, &c));
   EXPECT_EQ(c.path_y, std::vector<double>(2, -2.5));
 
-  ground_truth_t t{};
-  t.nq = 3, t.nv = 2;
-  t.qpos.assign(3, 0.25);
-  t.qvel.assign(2, -1.0);
-  ground_truth_t no_state{};
   ground_truth_t tout{};
-  const auto full = Encode(t), empty = Encode(no_state);
-  ASSERT_TRUE(CheckedDecode(full.data(), static_cast<int>(full.size()), &tout));
-  ASSERT_TRUE(CheckedDecode(empty.data(), static_cast<int>(empty.size()), &tout));
+  ASSERT_TRUE(Decode(Encode(Truth(3, 2)), &tout));
+  ASSERT_TRUE(Decode(Encode(Truth(0, 0)), &tout));
   EXPECT_TRUE(tout.qpos.empty());
   EXPECT_TRUE(tout.qvel.empty());
 
-  process_status_t s{};
-  s.process = "controller";
-  s.detail = "ok";
-  s.num_counters = 1;
-  s.counter_name = {"ticks"};
-  s.counter_value = {7};
-  process_status_t quiet = s;
-  quiet.num_counters = 0;
-  quiet.counter_name.clear();
-  quiet.counter_value.clear();
   process_status_t sout{};
-  const auto counted = Encode(s), uncounted = Encode(quiet);
-  ASSERT_TRUE(CheckedDecode(counted.data(), static_cast<int>(counted.size()), &sout));
-  ASSERT_TRUE(CheckedDecode(uncounted.data(), static_cast<int>(uncounted.size()), &sout));
+  ASSERT_TRUE(Decode(Encode(Status(1)), &sout));
+  ASSERT_TRUE(Decode(Encode(Status(0)), &sout));
   EXPECT_TRUE(sout.counter_name.empty());
   EXPECT_TRUE(sout.counter_value.empty());
 }
