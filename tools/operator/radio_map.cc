@@ -71,13 +71,7 @@ operator_command_t RadioMap::Stand(int64_t utime) {
 
 // A centred turn stick holds a straight course through the board (csb/held_course.h), not the heading alone.
 void RadioMap::HoldCourse(double turn, const BoardPose& board, operator_command_t* c) {
-  if (!config_.hold_course) return;
-  const std::optional<CourseLine> line = course_.Update(turn != 0.0, board, heading_);
-  if (!line) return;
-  c->num_path_points = 2;
-  c->path_x = {line->x0, line->x1};
-  c->path_y = {line->y0, line->y1};
-  c->path_closed = false;
+  if (config_.hold_course) course_.Update(turn != 0.0, board, heading_, c);
 }
 
 operator_command_t RadioMap::Update(const RadioReading* reading, std::optional<BoardPose> board, double dt,

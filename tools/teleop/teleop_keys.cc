@@ -84,13 +84,8 @@ operator_command_t TeleopState::Command(int64_t utime, double dt, std::optional<
   c.desired_speed = speed_;
   c.desired_heading = heading_;
   c.desired_heading_rate = heading_rate_;
-  if (!settings_.hold_course || !board) return c;  // no pose to lay the course through: the heading alone
-  if (const std::optional<CourseLine> line = course_.Update(heading_rate_ != 0.0, *board, heading_)) {
-    c.num_path_points = 2;
-    c.path_x = {line->x0, line->x1};
-    c.path_y = {line->y0, line->y1};
-    c.path_closed = false;
-  }
+  // Without a pose (none has come) there is nothing to lay the course through: the heading alone.
+  if (settings_.hold_course && board) course_.Update(heading_rate_ != 0.0, *board, heading_, &c);
   return c;
 }
 

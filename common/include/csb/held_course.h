@@ -4,11 +4,12 @@
 // with a path the controller's follower holds the line with its cross-track loop. The course is resent unchanged (a
 // changed path would restart the follower's progress along it) until the board is half-way along it; then the same
 // line is moved on to start where the board is along it. A turn or a stand drops it. The radio's operator and the
-// teleop hold their courses with it. No allocation.
+// teleop hold their courses with it; the command's two path points are its only allocation.
 #pragma once
 
 #include <cmath>
-#include <optional>
+
+#include <csb/operator_command_t.hpp>
 
 namespace csb {
 
@@ -20,12 +21,6 @@ struct BoardPose {
   double heading = 0.0;
 };
 
-// A straight course from (x0, y0) to (x1, y1), world frame, m.
-struct CourseLine {
-  double x0 = 0.0, y0 = 0.0;
-  double x1 = 0.0, y1 = 0.0;
-};
-
 // A held course reaches this far ahead of its start, and is moved on at half of it, so that its end (where the path
 // follower would stop the board) is never nearer than 500 m. It must stay short next to the controller's limit on
 // path coordinates (operator_command_gate.h: 10 km from the origin): a 10 km course from a board just beside the
@@ -34,13 +29,13 @@ inline constexpr double kHeldCourseLength = 1000.0;  // m
 
 class HeldCourse {
  public:
-  // One operator update. Turning: no course (the heading loop turns the board). Not turning: the course laid
-  // through `board` along `heading` at the first such update, unchanged after it but for being moved on along
-  // itself once the board has come half-way.
-  std::optional<CourseLine> Update(bool turning, const BoardPose& board, double heading) {
+  // One operator update of command `c`. Turning: no course (the heading loop turns the board), `c` left without
+  // a path. Not turning: `c` carries the course laid through `board` along `heading` at the first such update,
+  // unchanged after it but for being moved on along itself once the board has come half-way.
+  void Update(bool turning, const BoardPose& board, double heading, operator_command_t* c) {
     if (turning) {
       held_ = false;
-      return std::nullopt;
+      return;
     }
     if (!held_) {
       x0_ = board.x;
@@ -54,7 +49,10 @@ class HeldCourse {
       x0_ += along * cos_;
       y0_ += along * sin_;
     }
-    return CourseLine{x0_, y0_, x0_ + kHeldCourseLength * cos_, y0_ + kHeldCourseLength * sin_};
+    c->num_path_points = 2;
+    c->path_x = {x0_, x0_ + kHeldCourseLength * cos_};
+    c->path_y = {y0_, y0_ + kHeldCourseLength * sin_};
+    c->path_closed = false;
   }
   // A stand (or the end of a ride): the next ride lays a new course.
   void Drop() { held_ = false; }
