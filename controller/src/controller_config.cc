@@ -112,12 +112,13 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   c.bindings.friction_coefficient = r.AtLeast("bindings.friction_coefficient", 0.05);
   c.bindings.swing_acceleration_max = r.AtLeast("bindings.swing_acceleration_max", 0.01);
   c.bindings.rotor_acceleration_max = r.AtLeast("bindings.rotor_acceleration_max", 0.01);
-  c.bindings.pad_amplitude_max = r.AtLeast("bindings.pad_amplitude_max", 0);
-  if (c.bindings.pad_amplitude_max > kHipYawRange)
-    r.Fail("bindings.pad_amplitude_max", "exceeds the hip-yaw joint range");
-  c.bindings.brake_pad_amplitude_max = r.AtLeast("bindings.brake_pad_amplitude_max", 0);
-  if (c.bindings.brake_pad_amplitude_max > kHipYawRange)
-    r.Fail("bindings.brake_pad_amplitude_max", "exceeds the hip-yaw joint range");
+  auto pad_swing = [&r](const std::string& key) {  // a pad's half swing: within the hip-yaw joint's range
+    const double v = r.AtLeast(key, 0);
+    if (v > kHipYawRange) r.Fail(key, "exceeds the hip-yaw joint range");
+    return v;
+  };
+  c.bindings.pad_amplitude_max = pad_swing("bindings.pad_amplitude_max");
+  c.bindings.brake_pad_amplitude_max = pad_swing("bindings.brake_pad_amplitude_max");
   c.bindings.frequency = r.AtLeast("bindings.frequency", 0.1);
   c.bindings.frequency_max = r.AtLeast("bindings.frequency_max", c.bindings.frequency);
   c.bindings.brake_frequency_max = r.AtLeast("bindings.brake_frequency_max", c.bindings.frequency);
