@@ -140,5 +140,31 @@ TEST(LcmTeardown, HundredsOfHandlesUnderLoadNeverHangAndPrintNoTeardownError) {
   EXPECT_EQ(err.find("recvmsg"), std::string::npos) << err;
 }
 
+// The diversion around the self test and the teardown drops LCM's known race lines and nothing else: a process's
+// own errors written meanwhile reach its stderr whole and in order.
+TEST(LcmTeardown, StderrDiversionDropsOnlyTheKnownRaceLines) {
+  CapturedStderr captured;
+  {
+    detail::StderrDiversion diversion;
+    diversion.Begin();
+    std::fprintf(stderr, "controller: first line\n");
+    std::fprintf(stderr, "udp_read_packet -- recvmsg: Bad file descriptor\n");
+    std::fprintf(stderr, "udp_read_packet -- select() failed:: Bad file descriptor\n");
+    std::fprintf(stderr, "lcm_mpudpm.c thread_msg_pipe write: cancel_select: Bad file descriptor\n");
+    std::fprintf(stderr, "udp_read_packet -- recvmsg: Connection refused\n");
+    std::fprintf(stderr, "estimator: Bad file descriptor on /dev/can0\n");
+    std::fprintf(stderr, "last line, unterminated");
+    diversion.Restore();
+    std::fprintf(stderr, "\nafter\n");
+  }
+  captured.Restore();
+  EXPECT_EQ(captured.text(),
+            "controller: first line\n"
+            "udp_read_packet -- recvmsg: Connection refused\n"
+            "estimator: Bad file descriptor on /dev/can0\n"
+            "last line, unterminated\n"
+            "after\n");
+}
+
 }  // namespace
 }  // namespace csb

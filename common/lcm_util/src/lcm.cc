@@ -1,7 +1,10 @@
 #include "csb/lcm_util/lcm.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/socket.h>
+#include <sys/syscall.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <array>
@@ -9,7 +12,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <string>
+#include <vector>
+
+#include <csb/monotonic_clock.h>
 
 namespace csb {
 namespace {
@@ -36,8 +43,12 @@ std::array<int, kSetupDescriptors> LowestFree() {
   return out;
 }
 
-// The line lcm_destroy() prints for each socket it unsubscribes after closing the receive thread's pipe.
-constexpr const char* kTeardownLine = "thread_msg_pipe write: cancel_select: Bad file descriptor";
+// The lines lcm_mpudpm.c prints for the races of csb/lcm_util/lcm.h, and nothing else: the teardown's write to
+// the closed pipe, and a receive thread's recvmsg() or select() on the number the self test closed.
+bool IsKnownRaceLine(const std::string& line) {
+  if (line.find("thread_msg_pipe write: cancel_select: Bad file descriptor") != std::string::npos) return true;
+  return line.rfind("udp_read_packet -- ", 0) == 0 && line.find("Bad file descriptor") != std::string::npos;
+}
 
 void WriteAll(int fd, const char* data, size_t size) {
   while (size > 0) {
@@ -49,31 +60,92 @@ void WriteAll(int fd, const char* data, size_t size) {
   }
 }
 
+std::vector<long> TaskIds() {
+  std::vector<long> ids;
+  DIR* dir = opendir("/proc/self/task");
+  if (dir == nullptr) return ids;
+  while (const dirent* entry = readdir(dir)) {
+    char* end = nullptr;
+    const long id = std::strtol(entry->d_name, &end, 10);
+    if (end != entry->d_name && *end == '\0') ids.push_back(id);
+  }
+  closedir(dir);
+  return ids;
+}
+
+// Whether thread `id` of this process is blocked in select() or pselect6(): its first field in
+// /proc/self/task/ID/syscall, which reads "running" while it runs.
+bool InSelect(long id) {
+  std::ifstream in("/proc/self/task/" + std::to_string(id) + "/syscall");
+  long number = -1;
+  if (!(in >> number)) return false;
+#ifdef SYS_select
+  if (number == SYS_select) return true;
+#endif
+  return number == SYS_pselect6;
+}
+
+// Waits, at most `timeout_us`, until a thread the process did not have before (`before`) sleeps in select(): LCM's
+// receive thread back in its loop, past any recvmsg() it began before the placeholders were in.
+void AwaitNewThreadInSelect(const std::vector<long>& before, int64_t timeout_us) {
+  const int64_t end = MonotonicMicros() + timeout_us;
+  while (MonotonicMicros() < end) {
+    for (long id : TaskIds()) {
+      bool known = false;
+      for (long old : before) known = known || old == id;
+      if (!known && InSelect(id)) return;
+    }
+    const timespec pause{0, 200000};
+    nanosleep(&pause, nullptr);
+  }
+}
+
 }  // namespace
 
 namespace detail {
 
+void StderrDiversion::Begin() {
+  if (saved_ >= 0) return;
+  std::array<int, 2> p{-1, -1};
+  if (pipe2(p.data(), O_CLOEXEC | O_NONBLOCK) != 0) return;
+  std::fflush(stderr);
+  saved_ = dup(STDERR_FILENO);
+  if (saved_ < 0 || dup2(p[1], STDERR_FILENO) < 0) {
+    if (saved_ >= 0) close(saved_);
+    saved_ = -1;
+    close(p[0]);
+    close(p[1]);
+    return;
+  }
+  close(p[1]);
+  pipe_ = p[0];
+}
+
+void StderrDiversion::Restore() {
+  if (saved_ < 0) return;
+  std::fflush(stderr);
+  dup2(saved_, STDERR_FILENO);
+  close(saved_);
+  saved_ = -1;
+  std::string text;
+  char buffer[4096];
+  ssize_t n = 0;
+  while ((n = read(pipe_, buffer, sizeof(buffer))) > 0) text.append(buffer, static_cast<size_t>(n));
+  close(pipe_);
+  pipe_ = -1;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    end = end == std::string::npos ? text.size() : end + 1;
+    if (!IsKnownRaceLine(text.substr(start, end - start))) WriteAll(STDERR_FILENO, text.data() + start, end - start);
+    start = end;
+  }
+}
+
 LcmReceiveGuard::LcmReceiveGuard() : lock_(HandleLifecycleMutex()) {}
 
 LcmReceiveGuard::~LcmReceiveGuard() {
-  if (saved_stderr_ >= 0) {
-    dup2(saved_stderr_, STDERR_FILENO);
-    close(saved_stderr_);
-    std::string text;
-    char buffer[4096];
-    ssize_t n = 0;
-    while ((n = read(stderr_pipe_, buffer, sizeof(buffer))) > 0) text.append(buffer, static_cast<size_t>(n));
-    close(stderr_pipe_);
-    size_t start = 0;
-    while (start < text.size()) {
-      size_t end = text.find('\n', start);
-      end = end == std::string::npos ? text.size() : end + 1;
-      if (text.substr(start, end - start).find(kTeardownLine) == std::string::npos) {
-        WriteAll(STDERR_FILENO, text.data() + start, end - start);
-      }
-      start = end;
-    }
-  }
+  teardown_stderr_.Restore();
   // lcm_destroy() has joined the receive thread: nothing reads the placeholders any more.
   for (int fd : placeholders_) close(fd);
 }
@@ -85,7 +157,10 @@ Lcm::Lcm(const std::string& url) : lcm::LCM(url) {
   const std::string resolved = !url.empty() ? url : (env != nullptr ? env : "");
   multi_port_ = resolved.rfind("mpudpm", 0) == 0;
   if (multi_port_ && good()) {
+    detail::StderrDiversion setup_stderr;
+    setup_stderr.Begin();
     const std::array<int, kSetupDescriptors> before = LowestFree();
+    const std::vector<long> threads_before = TaskIds();
     getFileno();  // starts the receive thread and runs the self test (lcm_mpudpm.c: setup_recv_parts)
     for (int fd : before) {
       if (!IsFree(fd)) continue;
@@ -100,6 +175,8 @@ Lcm::Lcm(const std::string& url) : lcm::LCM(url) {
         close(s);
       }
     }
+    AwaitNewThreadInSelect(threads_before, 1000000);
+    setup_stderr.Restore();
   }
   lock_.unlock();
 }
@@ -108,19 +185,7 @@ Lcm::~Lcm() {
   lock_.lock();
   if (!multi_port_ || !good()) return;
   // lcm_destroy() runs after this body (the lcm::LCM base), ~LcmReceiveGuard after it.
-  std::array<int, 2> p{-1, -1};
-  if (pipe2(p.data(), O_CLOEXEC | O_NONBLOCK) != 0) return;
-  std::fflush(stderr);
-  saved_stderr_ = dup(STDERR_FILENO);
-  if (saved_stderr_ < 0 || dup2(p[1], STDERR_FILENO) < 0) {
-    if (saved_stderr_ >= 0) close(saved_stderr_);
-    saved_stderr_ = -1;
-    close(p[0]);
-    close(p[1]);
-    return;
-  }
-  close(p[1]);
-  stderr_pipe_ = p[0];
+  teardown_stderr_.Begin();
 }
 
 }  // namespace csb

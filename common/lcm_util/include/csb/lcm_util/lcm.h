@@ -17,6 +17,12 @@
 // returns EAGAIN, and the thread goes back to select() with its real sockets. Nothing of the handle's behaviour
 // changes (the same URL, the same sockets); it costs one or two descriptors per handle.
 //
+// What is left of the race is a line: when the thread's recvmsg() comes between the close and the placeholder, it
+// fails with EBADF and the thread prints `udp_read_packet -- recvmsg: Bad file descriptor` (or select()'s twin)
+// and goes back to select(), harmlessly. The constructor diverts stderr from before the self test until the
+// receive thread is seen asleep in select() (/proc/self/task/TID/syscall) with the placeholders in place, so a
+// line printed late by a preempted thread is inside the diversion too, and passes everything else through.
+//
 // The teardown line `lcm_mpudpm.c thread_msg_pipe write: cancel_select: Bad file descriptor` comes from the same
 // function: lcm_destroy() closes the thread's pipe and only then unsubscribes what is still subscribed, and each
 // unsubscribe writes a wake-up byte to the closed pipe. Unsubscribing first would close sockets under a live
@@ -35,6 +41,23 @@
 namespace csb {
 
 namespace detail {
+// stderr sent into a pipe while LCM runs code that prints the known lines above; Restore() passes everything else
+// on to the real stderr, in order. Holds nothing when not diverted.
+class StderrDiversion {
+ public:
+  StderrDiversion() = default;
+  ~StderrDiversion() { Restore(); }
+  StderrDiversion(const StderrDiversion&) = delete;
+  StderrDiversion& operator=(const StderrDiversion&) = delete;
+
+  void Begin();    // leaves stderr as it is when the pipe or the copy cannot be made
+  void Restore();  // no-op when not diverted
+
+ private:
+  int saved_ = -1;  // the real stderr
+  int pipe_ = -1;   // the read end of what was written meanwhile
+};
+
 // Constructed before and destroyed after the lcm::LCM base of csb::Lcm: it holds the process-wide lock across
 // the handle's creation and destruction, and the descriptors that stand in for the ones the self test freed.
 class LcmReceiveGuard {
@@ -45,9 +68,8 @@ class LcmReceiveGuard {
   LcmReceiveGuard& operator=(const LcmReceiveGuard&) = delete;
 
   std::unique_lock<std::mutex> lock_;
-  std::vector<int> placeholders_;  // non-blocking UDP sockets on the numbers the self test freed
-  int saved_stderr_ = -1;          // during lcm_destroy(): the real stderr
-  int stderr_pipe_ = -1;           // during lcm_destroy(): the read end of what LCM wrote to stderr
+  std::vector<int> placeholders_;    // non-blocking UDP sockets on the numbers the self test freed
+  StderrDiversion teardown_stderr_;  // during lcm_destroy()
 };
 }  // namespace detail
 
