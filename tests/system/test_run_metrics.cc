@@ -291,6 +291,23 @@ TEST(RunMetrics, SpeedIsSignedAlongTheBoardsHeading) {
   EXPECT_FALSE(m.metrics().rise_time_s.has_value());
 }
 
+TEST(RunMetrics, ARideAskedBackwardsRisesWhenItRollsBackwardsFastEnough) {
+  ScenarioSpec spec = Velocity(12.0);
+  spec.desired_speed = -0.5;
+  MetricsAccumulator backwards(spec);
+  Play(&backwards, 0, 2.0, -0.3);
+  Play(&backwards, 2000000, 10.0, -0.46);  // 92 % of the asked speed, the right way, from 2 s
+  backwards.Finish(1.0);
+  ASSERT_TRUE(backwards.metrics().rise_time_s.has_value());
+  EXPECT_NEAR(*backwards.metrics().rise_time_s, 2.0, 0.01);
+  EXPECT_NEAR(backwards.metrics().speed_rms_error_after_rise.value(), 0.04, 1e-3);
+
+  MetricsAccumulator forwards(spec);
+  Play(&forwards, 0, 12.0, 0.5);  // as fast, the wrong way
+  forwards.Finish(1.0);
+  EXPECT_FALSE(forwards.metrics().rise_time_s.has_value());
+}
+
 }  // namespace
 }  // namespace csb::scenario
 

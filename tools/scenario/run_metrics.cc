@@ -127,7 +127,11 @@ void MetricsAccumulator::Sample(const CollatedSample& s) {
     const double desired = DesiredSpeed(spec_, time);
     speeds_.push_back({time, speed, desired});
     speed_steps_.Add(time, speed, desired);
-    if (!m_.rise_time_s && spec_.desired_speed > 0 && speed >= 0.9 * spec_.desired_speed) m_.rise_time_s = time;
+    // Backwards too: the speed along the asked direction reached 90 % of the asked magnitude.
+    const double asked = spec_.desired_speed;
+    if (!m_.rise_time_s && asked != 0 && std::copysign(1.0, asked) * speed >= 0.9 * std::fabs(asked)) {
+      m_.rise_time_s = time;
+    }
     const double e = speed - desired;
     if (m_.rise_time_s) speed_sq_after_rise_ += e * e, ++n_after_rise_;
   }

@@ -39,7 +39,7 @@ struct RunMetrics {
   double board_displacement_max = 0;   // |(x, y) - (x, y)(0)| of the board centre, m
   double lateral_drift_max = 0;        // |x - x(0)|, m
   // Speed is signed, along the board's heading, forward positive: xd cos(theta) + yd sin(theta) (ground truth).
-  std::optional<double> rise_time_s;   // first time the speed reached 90 % of a positive desired speed
+  std::optional<double> rise_time_s;   // first time the speed along the desired one reached 90 % of it (either sign)
   std::optional<double> speed_rms_error_after_rise;  // m/s
   // The last 10 s before the run's real end (the fall time when it fell); null when the run was shorter.
   std::optional<double> speed_window_start_s;
