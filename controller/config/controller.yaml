@@ -52,7 +52,7 @@ ride:
   frequency: 8.0                # rad/s, w of the drive gait at rest (1.3 Hz): with the rotor at its acceleration
                                 # limit the thrust near rest is 0.056 a_p rotor_acceleration_max, w only sets a_r
   frequency_max: 10.0           # rad/s, w from frequency_full_speed up: thrust grows as w^2 at a given swing
-  brake_frequency_max: 10.0     # rad/s, w at speed while the gait brakes (its thrust against the motion)
+  brake_frequency_max: 10.0     # rad/s, w at speed while the gait brakes (its thrust against the asked direction)
   frequency_full_speed: 0.8     # m/s
   amplitude_max: 0.2            # rad, |a|, the speed loop's signed thrust command
   rotor_amplitude_max: 0.2      # rad, pelvis yaw: psi = a_r sin(w t), a_r = min(|a|, this)

@@ -42,15 +42,20 @@ double RidePlanner::SwingBudget(double speed, double c) const {
 
 // Thrust of the drive gait grows as w^2 at a given swing (simplified model, docs/controller.md), while the swing's
 // lateral acceleration does not depend on w: at speed, where the swing is limited, the gait goes faster.
-double RidePlanner::Frequency(double speed) const {
+double RidePlanner::Frequency(double speed, bool braking) const {
   const double ramp = std::min(1.0, std::fabs(speed) / s_.frequency_full_speed);
-  const bool braking = amplitude_ * speed < 0.0;  // a = -kv (v - v_d): thrust against the motion
   const double top = braking ? std::min(s_.frequency_max, s_.brake_frequency_max) : s_.frequency_max;
   return s_.frequency + (top - s_.frequency) * ramp;
 }
 
+// Not the measured speed's sign alone: a board jittering back and forth near rest on slipping feet is not braked.
+bool RidePlanner::Brakes(double desired_speed, double speed, bool speed_loop) const {
+  const double asked = std::fabs(desired_speed) > 1e-3 ? desired_speed : speed;
+  return speed_loop && amplitude_ * asked < 0.0;
+}
+
 // The board's heading (unwrapped), its lateral position and their references, each averaged over one period.
-void RidePlanner::AverageOverCycle(const BoardState& b, double dt) {
+void RidePlanner::AverageOverCycle(const BoardState& b, double dt, bool braking) {
   // Until the operator has spoken, the references are the board's own state: no error to act on.
   const double theta_d = have_cmd_ ? cmd_.desired_heading : b.theta;
   const double lateral_d = have_cmd_ ? cmd_.desired_lateral : b.x;
@@ -65,7 +70,7 @@ void RidePlanner::AverageOverCycle(const BoardState& b, double dt) {
   theta_d_unwrapped_ += WrapAngle(theta_d - last_theta_d_);
   last_theta_d_ = theta_d;
   if (dt <= 0) return;
-  const int window = static_cast<int>(std::lround(2.0 * M_PI / Frequency(b.speed) / dt));
+  const int window = static_cast<int>(std::lround(2.0 * M_PI / Frequency(b.speed, braking) / dt));
   heading_.Push(theta_unwrapped_, window, dt);
   heading_d_.Push(theta_d_unwrapped_, window, dt);
   lateral_.Push(b.x, window, dt);
@@ -192,7 +197,7 @@ void RidePlanner::Update(int64_t utime, bool riding, bool command_fresh, const B
   const bool speed_loop = (ride && cmd_.speed_loop) || braking_to_rest_;
   const double desired_speed = ride ? DesiredSpeed() : 0.0;
 
-  AverageOverCycle(b, dt);
+  AverageOverCycle(b, dt, Brakes(desired_speed, b.speed, speed_loop));
   const double c = Offset(b, dt, ride);  // inactive: back to straight at the slew rate
   double a_target = 0.0;
   // Without the speed loop the gait stops and the board coasts on its momentum; the steering goes on.
@@ -210,12 +215,10 @@ void RidePlanner::Update(int64_t utime, bool riding, bool command_fresh, const B
   }
   a_target = std::clamp(a_target, -s_.amplitude_max, s_.amplitude_max);
   amplitude_ += std::clamp(a_target - amplitude_, -s_.amplitude_rate * dt, s_.amplitude_rate * dt);
-  const double w = Frequency(b.speed);
+  const bool braking = Brakes(desired_speed, b.speed, speed_loop);
+  const double w = Frequency(b.speed, braking);
   phase_ = std::fmod(phase_ + w * dt, 2.0 * M_PI);
-  // Braking: the gait's thrust against the asked direction of travel, or, asked to stop, against the motion. Not
-  // the measured speed's sign alone: a board jittering back and forth near rest on slipping feet is not braked.
-  const double asked = std::fabs(desired_speed) > 1e-3 ? desired_speed : b.speed;
-  const Gait gait = ShapeGait(amplitude_, c, b.speed, w, speed_loop && amplitude_ * asked < 0.0);
+  const Gait gait = ShapeGait(amplitude_, c, b.speed, w, braking);
   sway_.Update(Eigen::Vector2d(b.xd, b.yd), phase_, w, dt);
   const SwayReference sway = sway_.Reference(s_.com_height, kGravity, SwayShare());
   ref->sway_offset = sway.offset;

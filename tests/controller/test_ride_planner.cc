@@ -407,8 +407,8 @@ TEST_F(RidePlannerTest, AskedForRestAndAtRestTheGaitStops) {
 namespace csb::controller {
 namespace {
 
-// With bindings the gait goes faster at speed (frequency_max), but while it brakes no faster than
-// brake_frequency_max: a fast braking gait at speed made the rider fall.
+// With bindings the gait goes faster at speed (frequency_max), but while it brakes (its thrust against the asked
+// direction of travel) no faster than brake_frequency_max: a fast braking gait at speed made the rider fall.
 TEST_F(RidePlannerTest, BrakingGaitGoesNoFasterThanItsOwnLimit) {
   ControllerConfig config = LoadControllerConfig(CSB_CONTROLLER_CONFIG);
   UseBindings(&config);
@@ -425,10 +425,22 @@ TEST_F(RidePlannerTest, BrakingGaitGoesNoFasterThanItsOwnLimit) {
   Run(3.0);
   EXPECT_LT(debug_.amplitude, 0.0);
   EXPECT_NEAR(debug_.frequency, settings_.brake_frequency_max, 1e-9);
-  board_.speed = board_.yd = -1.0;  // riding backwards, the same thrust drives
+  cmd_.desired_speed = -1.5;  // asked backwards and riding backwards, the same thrust drives
+  board_.speed = board_.yd = -1.0;
   Run(0.1);
   EXPECT_LT(debug_.amplitude, 0.0);
   EXPECT_NEAR(debug_.frequency, settings_.frequency_max, 1e-9);
+  // Braking is decided as for the swing, against the asked direction: asked forward and driving forward, a board
+  // kicked backwards near rest on slipping feet keeps the driving gait's frequency at its speed.
+  cmd_.desired_speed = 1.5;
+  board_.speed = board_.yd = 0.3;
+  Run(3.0);
+  ASSERT_GT(debug_.amplitude, 0.0);
+  board_.speed = board_.yd = -0.15;
+  Run(0.01);
+  ASSERT_GT(debug_.amplitude, 0.0);
+  const double ramp = 0.15 / settings_.frequency_full_speed;
+  EXPECT_NEAR(debug_.frequency, settings_.frequency + (settings_.frequency_max - settings_.frequency) * ramp, 1e-9);
 }
 
 }  // namespace

@@ -62,8 +62,11 @@ class RidePlanner {
   Gait ShapeGait(double a, double c, double speed, double w, bool braking) const;
   double NoSlipAmplitude(double speed, double budget) const;
   double SwingBudget(double speed, double c) const;
-  double Frequency(double speed) const;
-  void AverageOverCycle(const BoardState& board, double dt);
+  // Whether the gait's thrust (amplitude_) is against the asked direction of travel, or, asked to stop
+  // (desired_speed 0), against the motion: braking, for the swing's limit and the gait's frequency alike.
+  bool Brakes(double desired_speed, double speed, bool speed_loop) const;
+  double Frequency(double speed, bool braking) const;
+  void AverageOverCycle(const BoardState& board, double dt, bool braking);
 
   RideSettings s_;
   RideCommand cmd_{};
