@@ -8,6 +8,7 @@
 #include <csb/lcm_util/lcm.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -36,6 +37,8 @@ class OperatorProcess : public ::testing::Test {
   void OnCommand(const lcm::ReceiveBuffer*, const std::string&, const operator_command_t* c) {
     last_ = *c;
     ++commands_;
+    // The controller judges a command on the robot's clock: one stamped on any other is refused.
+    if (std::llabs(c->utime - output_.utime) > 1000000) ++off_clock_;
   }
   void OnStatus(const lcm::ReceiveBuffer*, const std::string&, const csb::process_status_t* s) { detail_ = s->detail; }
 
@@ -65,7 +68,7 @@ class OperatorProcess : public ::testing::Test {
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   csb::robot_output_t output_{};
   operator_command_t last_{};
-  int commands_ = 0;
+  int commands_ = 0, off_clock_ = 0;
   std::string detail_;
 };
 
@@ -73,6 +76,8 @@ TEST_F(OperatorProcess, TheRadioDrivesTheCommandsAndLosingItStands) {
   csb::process::ChildProcess op({OPERATOR_BINARY, "--lcm-url", csb::channel::kDefaultLcmUrl});
   ASSERT_TRUE(op.started());
   output_.utime = 5000000;
+  Stream(0.5, /*robot=*/false);
+  EXPECT_EQ(commands_, 0) << "before the robot's first sample there is no clock to stamp a command with";
   // The process starts (slowly on a loaded machine) and must see the switch at stand before a ride is allowed.
   for (int i = 0; i < 50 && (commands_ <= 10 || detail_ != "radio: stand"); ++i) Stream(0.1);
   ASSERT_GT(commands_, 10) << "no commands at 50 Hz";
@@ -114,6 +119,7 @@ TEST_F(OperatorProcess, TheRadioDrivesTheCommandsAndLosingItStands) {
   Stream(0.1, false);
   EXPECT_GE(commands_, before) << "a last stand on the way out";
   EXPECT_EQ(last_.mode, +operator_command_t::MODE_STAND);
+  EXPECT_EQ(off_clock_, 0) << "commands stamped off the robot's clock";
 }
 
 TEST(OperatorFlags, ABadConfigExitsWith2) {

@@ -58,6 +58,8 @@ class TeleopInTmux : public ::testing::Test {
   // a loaded machine never make the processes look silent.
   void PlayStack() {
     csb::Lcm lcm(csb::channel::kDefaultLcmUrl);
+    // The teleop runs a while before the estimator's first board state, as it may in the field.
+    for (int i = 0; i < 50 && !stop_; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     int64_t utime = 1000000;
     while (!stop_) {
       csb::board_state_t board{};
@@ -96,6 +98,8 @@ class TeleopInTmux : public ::testing::Test {
   void OnCommand(const lcm::ReceiveBuffer*, const std::string&, const operator_command_t* c) {
     last_ = *c;
     ++commands_;
+    // The controller judges a command on the estimator's clock: one stamped on any other is refused.
+    if (std::llabs(c->utime - utime_.load()) > 1000000) ++off_clock_;
   }
   // Collects the teleop's commands for `seconds`.
   void Run(double seconds) {
@@ -106,7 +110,7 @@ class TeleopInTmux : public ::testing::Test {
   csb::Lcm lcm_{csb::channel::kDefaultLcmUrl};
   bool started_ = false;
   operator_command_t last_{};
-  int commands_ = 0;
+  int commands_ = 0, off_clock_ = 0;
   std::atomic<int64_t> utime_{1000000};
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
@@ -169,6 +173,7 @@ TEST_F(TeleopInTmux, KeysChangeThePublishedCommandAndTheStatusLineShowsTheStack)
   EXPECT_EQ(last_.mode, +operator_command_t::MODE_STAND) << "quitting stands the robot";
   for (int i = 0; i < 30 && SessionAlive(); ++i) Run(0.1);
   EXPECT_FALSE(SessionAlive()) << "q ends the program";
+  EXPECT_EQ(off_clock_, 0) << "commands stamped off the estimator's clock (before its first board state)";
 }
 
 }  // namespace

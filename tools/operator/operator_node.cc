@@ -36,8 +36,7 @@ OperatorNode::OperatorNode(lcm::LCM* lcm, const RadioMapConfig& config)
 void OperatorNode::OnRobotOutput(const lcm::ReceiveBuffer*, const std::string&, const robot_output_t* msg) {
   reading_.signal_good = msg->radio_signal_good;
   std::copy(std::begin(msg->radio_channel), std::end(msg->radio_channel), reading_.channel.begin());
-  robot_utime_ = msg->utime;
-  robot_arrival_us_ = MonotonicMicros();
+  robot_clock_.OnSample(msg->utime, MonotonicMicros());
 }
 
 void OperatorNode::OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* msg) {
@@ -45,25 +44,26 @@ void OperatorNode::OnBoardState(const lcm::ReceiveBuffer*, const std::string&, c
     board_ = BoardPose{msg->x, msg->y, msg->theta};
 }
 
-// The robot's clock now: its newest sample's time, moved on by the time since it came (nothing while it streams).
-int64_t OperatorNode::CommandTime(int64_t now_us) const {
-  if (robot_utime_ < 0) return now_us;
-  return robot_utime_ + std::max<int64_t>(0, now_us - robot_arrival_us_);
-}
-
 void OperatorNode::Tick(int64_t now_us) {
   const double dt = last_tick_us_ < 0 ? 0.0 : (now_us - last_tick_us_) * 1e-6;
   last_tick_us_ = now_us;
+  const std::optional<int64_t> arrival = robot_clock_.arrival_us();
   const bool robot_fresh =
-      robot_arrival_us_ >= 0 && now_us - robot_arrival_us_ <= static_cast<int64_t>(config_.robot_output_timeout_s * 1e6);
-  const operator_command_t command =
-      map_.Update(robot_fresh ? &reading_ : nullptr, board_, dt, CommandTime(now_us));
-  Publish(command, now_us);
+      arrival && now_us - *arrival <= static_cast<int64_t>(config_.robot_output_timeout_s * 1e6);
+  // Before the robot's first sample there is no clock to stamp with: the map still runs (a silent robot is
+  // counted), nothing is published.
+  const std::optional<int64_t> utime = robot_clock_.Now(now_us);
+  const operator_command_t command = map_.Update(robot_fresh ? &reading_ : nullptr, board_, dt, utime.value_or(0));
+  if (utime) Publish(command);
+  ShowState(command, now_us);
 }
 
-void OperatorNode::Publish(const operator_command_t& command, int64_t now_us) {
+void OperatorNode::Publish(const operator_command_t& command) {
   lcm_->publish(channel::kOperatorCommand, &command);
   status_.Increment(published_);
+}
+
+void OperatorNode::ShowState(const operator_command_t& command, int64_t now_us) {
   status_.Set(mode_counter_, command.mode);
   status_.Set(speed_counter_, std::llround(command.desired_speed * 1000.0));
   const RadioMapCounters& c = map_.counters();
@@ -90,8 +90,10 @@ int OperatorNode::Run(const volatile std::sig_atomic_t* stop) {
     if (lcm_->handleTimeout(wait_ms) < 0 && !*stop) return 3;  // a signal interrupts the wait: not an LCM error
   }
   // Leaving: the robot is told to stand (the controller would stand anyway once the commands stop).
-  const operator_command_t stand = StandCommand(CommandTime(MonotonicMicros()));
-  lcm_->publish(channel::kOperatorCommand, &stand);
+  if (const std::optional<int64_t> utime = robot_clock_.Now(MonotonicMicros())) {
+    const operator_command_t stand = StandCommand(*utime);
+    lcm_->publish(channel::kOperatorCommand, &stand);
+  }
   status_.MaybePublish(MonotonicMicros(), 0, true);
   return 0;
 }

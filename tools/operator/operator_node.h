@@ -13,6 +13,7 @@
 #include <csb/robot_output_t.hpp>
 
 #include "csb/lcm_util/status_publisher.h"
+#include "csb/sample_clock.h"
 #include "radio_map.h"
 
 namespace csb::operator_radio {
@@ -30,18 +31,18 @@ class OperatorNode {
  private:
   void OnRobotOutput(const lcm::ReceiveBuffer*, const std::string&, const robot_output_t* msg);
   void OnBoardState(const lcm::ReceiveBuffer*, const std::string&, const board_state_t* msg);
-  int64_t CommandTime(int64_t now_us) const;
-  void Publish(const operator_command_t& command, int64_t now_us);
+  void Publish(const operator_command_t& command);
+  void ShowState(const operator_command_t& command, int64_t now_us);
 
   lcm::LCM* lcm_;
   RadioMapConfig config_;
   RadioMap map_;
   StatusPublisher status_;
-  int published_, mode_counter_, speed_counter_, signal_losses_, non_finite_, silences_, refused_;
+  int published_ = 0, mode_counter_ = 0, speed_counter_ = 0, signal_losses_ = 0, non_finite_ = 0, silences_ = 0,
+      refused_ = 0;
 
   RadioReading reading_;
-  int64_t robot_utime_ = -1;      // newest robot sample's own time
-  int64_t robot_arrival_us_ = -1; // ... and when it came (monotonic)
+  SampleClock robot_clock_;  // the robot's, which the controller judges a command by
   std::optional<BoardPose> board_;
   int64_t last_tick_us_ = -1;
 };

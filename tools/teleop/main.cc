@@ -23,6 +23,7 @@
 #include "csb/channels.h"
 #include "csb/lcm_util/checked_subscription.h"
 #include "csb/monotonic_clock.h"
+#include "csb/sample_clock.h"
 #include "status_line.h"
 #include "teleop_keys.h"
 
@@ -76,7 +77,10 @@ class Teleop {
       if ((fds[1].revents & POLLIN) && lcm_->handleTimeout(0) < 0) return 3;
       const int64_t now_us = csb::MonotonicMicros();
       if (now_us >= next_us || !running) {
-        Publish(state_.Command(CommandTime(now_us), (now_us - last_us) * 1e-6, board_));
+        // Nothing before the estimator's first board state: no clock to stamp the command with.
+        if (const std::optional<int64_t> utime = clock_.Now(now_us)) {
+          Publish(state_.Command(*utime, (now_us - last_us) * 1e-6, board_));
+        }
         last_us = now_us;
         next_us += period_us;
         if (next_us < now_us) next_us = now_us + period_us;
@@ -87,18 +91,21 @@ class Teleop {
         next_line_us = now_us + 100000;
       }
     }
-    csb::operator_command_t stand = state_.Command(CommandTime(csb::MonotonicMicros()), 0.0, board_);
-    stand.mode = csb::operator_command_t::MODE_STAND;
-    Publish(stand);
-    std::printf("\r\033[Kteleop: stand sent, leaving\n");
+    if (const std::optional<int64_t> utime = clock_.Now(csb::MonotonicMicros())) {
+      csb::operator_command_t stand = state_.Command(*utime, 0.0, board_);
+      stand.mode = csb::operator_command_t::MODE_STAND;
+      Publish(stand);
+      std::printf("\r\033[Kteleop: stand sent, leaving\n");
+    } else {
+      std::printf("\r\033[Kteleop: no board state came, nothing sent, leaving\n");
+    }
     return 0;
   }
 
  private:
   void OnBoard(const lcm::ReceiveBuffer*, const std::string&, const csb::board_state_t* msg) {
     board_ = csb::BoardPose{msg->x, msg->y, msg->theta};
-    board_utime_ = msg->utime;
-    board_arrival_us_ = csb::MonotonicMicros();
+    clock_.OnSample(msg->utime, csb::MonotonicMicros());
     status_.OnBoard(*msg);
   }
   void OnStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -106,17 +113,13 @@ class Teleop {
     if (!csb::CheckedDecode(rbuf->data, static_cast<int>(rbuf->data_size), &status)) return;  // malformed: ignored
     status_.OnStatus(status, csb::MonotonicMicros());
   }
-  // The estimator's clock, which the controller judges a command by: its newest sample moved on since it came.
-  int64_t CommandTime(int64_t now_us) const {
-    return board_utime_ < 0 ? now_us : board_utime_ + (now_us - board_arrival_us_);
-  }
   void Publish(const csb::operator_command_t& command) { lcm_->publish(csb::channel::kOperatorCommand, &command); }
 
   lcm::LCM* lcm_;
   csb::teleop::TeleopState state_;
   csb::teleop::StatusBoard status_;
   std::optional<csb::BoardPose> board_;
-  int64_t board_utime_ = -1, board_arrival_us_ = 0;
+  csb::SampleClock clock_;  // the estimator's, which the controller judges a command by
 };
 
 }  // namespace
