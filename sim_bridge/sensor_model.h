@@ -60,7 +60,7 @@ class TorqueDelayLine {
   const std::array<double, kNumMotors>& Push(const std::array<double, kNumMotors>& torque);
 
  private:
-  int delay_;
+  int delay_ = 0;
   int head_ = 0;
   std::array<std::array<double, kNumMotors>, kMaxDelay + 1> ring_{};
 };

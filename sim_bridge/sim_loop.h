@@ -109,10 +109,12 @@ class SimLoop {
   MessagePublisher<board_sensors_t> board_pub_;
   MessagePublisher<ground_truth_t> truth_pub_;
   StatusPublisher status_;
-  int c_steps_, c_commands_, c_dropped_, c_stale_, c_resends_, c_overruns_, c_late_, c_timeouts_, c_warnings_;
-  int c_binding_releases_;
-  int c_repeated_, c_lost_answers_, c_latency_samples_, c_latency_p50_, c_latency_p90_, c_latency_p99_, c_latency_max_;
-  int c_transport_delay_;
+  int c_steps_ = 0, c_commands_ = 0, c_dropped_ = 0, c_stale_ = 0, c_resends_ = 0, c_overruns_ = 0, c_late_ = 0,
+      c_timeouts_ = 0, c_warnings_ = 0;
+  int c_binding_releases_ = 0;
+  int c_repeated_ = 0, c_lost_answers_ = 0, c_latency_samples_ = 0, c_latency_p50_ = 0, c_latency_p90_ = 0,
+      c_latency_p99_ = 0, c_latency_max_ = 0;
+  int c_transport_delay_ = 0;
 
   // Lockstep: the samples in flight by seq modulo kInFlightSlots: what was published (a resend is the same
   // bytes, not new sensor noise) and the answer taken for it (damping acts on the velocities of its own sample).

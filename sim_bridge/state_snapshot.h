@@ -29,8 +29,8 @@ class StateSnapshot {
   int64_t offers_skipped_busy() const;  // copies skipped because the viewer held the lock
 
  private:
-  int nq_, nv_, na_, nu_, nbody6_;
-  int64_t frame_period_us_;
+  int nq_ = 0, nv_ = 0, na_ = 0, nu_ = 0, nbody6_ = 0;
+  int64_t frame_period_us_ = 0;
   int64_t last_copy_us_ = -1;  // only the loop thread touches it
 
   mutable std::mutex mutex_;  // guards everything below

@@ -5,7 +5,9 @@
 
 #include <unistd.h>
 
+#include <cstring>
 #include <fstream>
+#include <new>
 #include <functional>
 #include <string>
 
@@ -35,6 +37,30 @@ std::string LoadError(const std::string& path) {
     return e.what();
   }
   return "";
+}
+
+// A config made in place of other data, not loaded (a test's starting point, a node's before its load): every field
+// is zero or false, never what the memory held.
+TEST(ControllerConfig, ADefaultConfigHoldsNothingOfTheMemoryItWasMadeIn) {
+  alignas(ControllerConfig) unsigned char memory[sizeof(ControllerConfig)];
+  std::memset(memory, 0xA5, sizeof(memory));
+  const ControllerConfig* c = new (memory) ControllerConfig;  // default-initialised, as a member or a local is
+  EXPECT_EQ(c->gains.kp_hip_yaw, 0.0);
+  EXPECT_EQ(c->gains.joint_damping[0], 0.0);
+  EXPECT_EQ(c->weights.wrench[5], 0.0);
+  EXPECT_EQ(c->target.com_height, 0.0);
+  EXPECT_EQ(c->contact.friction_coefficient, 0.0);
+  EXPECT_EQ(c->contact.normal_force_max, 0.0);
+  EXPECT_EQ(c->safety.max_tilt_rad, 0.0);
+  EXPECT_EQ(c->qp.max_iterations, 0);
+  EXPECT_FALSE(c->delay_compensation.enabled);
+  EXPECT_EQ(c->delay_compensation.actuation_delay_ms, 0.0);
+  EXPECT_EQ(c->ride.frequency, 0.0);
+  EXPECT_EQ(c->ride.kv, 0.0);
+  EXPECT_FALSE(c->ride.front_pad_left_leg);
+  EXPECT_EQ(c->bindings.swing_acceleration_max, 0.0);
+  EXPECT_EQ(c->torque_limit[9], 0.0);
+  c->~ControllerConfig();
 }
 
 TEST(ControllerConfig, ShippedConfigWithAbsoluteModelPathLoads) {

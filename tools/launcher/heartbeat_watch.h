@@ -37,7 +37,7 @@ class HeartbeatWatch {
     std::string detail;
     bool reported_silent = false, changed = false;
   };
-  int64_t grace_us_, silence_us_;
+  int64_t grace_us_ = 0, silence_us_ = 0;
   std::map<std::string, Watched> watched_;
 };
 

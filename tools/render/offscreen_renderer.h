@@ -37,7 +37,7 @@ class OffscreenRenderer {
 
  private:
   std::string error_;
-  int width_, height_;
+  int width_ = 0, height_ = 0;
   MjModelPtr model_;
   MjDataPtr data_;
   void* window_ = nullptr;  // GLFWwindow

@@ -46,7 +46,7 @@ class ContactFiguresAccumulator {
   const std::array<double, 4>& last_true_ratio() const { return last_ratio_; }
 
  private:
-  double mu_;
+  double mu_ = 0;
   ContactFigures f_;
   std::array<double, 4> last_ratio_{};
   bool slipping_ = false;

@@ -46,7 +46,7 @@ class MissionPlayer {
 
  private:
   const ScenarioSpec& spec_;
-  int64_t origin_us_;
+  int64_t origin_us_ = 0;
   int64_t last_slot_ = -1;
   double time_s_ = 0;
   board_state_t board_{};

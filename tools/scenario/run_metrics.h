@@ -102,7 +102,7 @@ class MetricsAccumulator {
 
  private:
   struct SpeedSample {
-    double time, speed, desired;
+    double time = 0, speed = 0, desired = 0;
   };
   bool AfterFall(int64_t utime) const { return m_.fell && utime * 1e-6 >= *m_.fall_time_s; }
   ContactFiguresAccumulator& ContactsAt(int64_t utime) { return AfterFall(utime) ? after_fall_ : upright_; }
@@ -127,8 +127,8 @@ class MetricsAccumulator {
   double x0_ = 0, y0_ = 0;
   int64_t next_sample_us_ = 0;
   struct LoopErrorSample {
-    double time, heading, lateral;
-    bool has_heading, has_lateral;
+    double time = 0, heading = 0, lateral = 0;
+    bool has_heading = false, has_lateral = false;
   };
   std::vector<LoopErrorSample> loop_errors_;  // 10 ms samples until the fall
   double next_loop_sample_s_ = 0;

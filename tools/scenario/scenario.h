@@ -14,7 +14,7 @@
 namespace csb::scenario {
 
 struct Obstacle {
-  double x, y, radius;
+  double x = 0, y = 0, radius = 0;
 };
 
 // What steers the board when no path is given: theta_d = offset (constant), offset + rate (t - start) after start

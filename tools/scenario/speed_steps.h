@@ -27,7 +27,7 @@ class SpeedStepTracker {
   std::string ToJson() const;
 
  private:
-  double band_;
+  double band_ = 0;
   std::vector<SpeedStep> steps_;
   std::optional<double> settled_since_;  // first sample of the current run of samples inside the band
   bool finished_ = false;

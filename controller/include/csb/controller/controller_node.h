@@ -77,15 +77,17 @@ class ControllerNode {
   MessagePublisher<controller_debug_t> debug_pub_;
   StatusPublisher status_;
   CheckedSubscription<operator_command_t> operator_sub_;
-  int c_ticks_, c_damping_, c_qp_fallback_, c_qp_failed_, c_tick_overruns_, c_max_tick_us_;
+  int c_ticks_ = 0, c_damping_ = 0, c_qp_fallback_ = 0, c_qp_failed_ = 0, c_tick_overruns_ = 0, c_max_tick_us_ = 0;
   // Operator commands refused: in total, and by reason.
-  int c_bad_operator_, c_undecodable_operator_, c_invalid_operator_, c_stale_operator_, c_reordered_operator_;
-  int c_operator_expired_;  // times the last command taken outlived the timeout
-  int c_paired_, c_unpaired_, c_stale_damping_, c_repeated_states_, c_answers_resent_;
-  int c_operator_on_arrival_, c_operator_dropped_;  // operator commands taken when they came; dropped unheld
-  int c_horizon_us_, c_configured_delay_ticks_;  // the prediction horizon in use; ticks without a measured delay
+  int c_bad_operator_ = 0, c_undecodable_operator_ = 0, c_invalid_operator_ = 0, c_stale_operator_ = 0,
+      c_reordered_operator_ = 0;
+  int c_operator_expired_ = 0;  // times the last command taken outlived the timeout
+  int c_paired_ = 0, c_unpaired_ = 0, c_stale_damping_ = 0, c_repeated_states_ = 0, c_answers_resent_ = 0;
+  int c_operator_on_arrival_ = 0, c_operator_dropped_ = 0;  // operator commands taken when they came; dropped unheld
+  // The prediction horizon in use; ticks without a measured delay.
+  int c_horizon_us_ = 0, c_configured_delay_ticks_ = 0;
 
-  int8_t mode_;
+  int8_t mode_ = 0;
   NodeTiming timing_;
   SamplePairing pairing_;
   StatePredictor predictor_;  // the state carried over the delay before the solve

@@ -64,7 +64,7 @@ class OperatorCommandGate {
   bool CommandFresh() const;
 
  private:
-  double timeout_us_;
+  double timeout_us_ = 0;
   OperatorLimits limits_;
   int64_t state_utime_ = 0;
   bool have_state_time_ = false;

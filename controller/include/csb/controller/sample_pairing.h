@@ -51,7 +51,7 @@ class SamplePairing {
   const board_state_t* BoardOf(int64_t seq) const;
   const board_state_t* NewestBefore(int64_t seq) const;
 
-  int64_t board_wait_us_;
+  int64_t board_wait_us_ = 0;
   FixedQueue<Waiting, kCapacity> robots_;
   std::array<board_state_t, kCapacity> boards_{};  // by sample_seq modulo kCapacity
   std::array<bool, kCapacity> have_board_{};

@@ -35,7 +35,7 @@ class StatePredictor {
 
  private:
   DelayCompensationSettings settings_;
-  double horizon_s_;
+  double horizon_s_ = 0;
   bool on_measured_ = false;
   robot_state_t robot_{};
   board_state_t board_{};

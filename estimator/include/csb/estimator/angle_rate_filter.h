@@ -16,8 +16,8 @@ class AngleRateFilter {
   double rate_variance() const { return p_(1, 1); }
 
  private:
-  double measurement_variance_;
-  double acceleration_variance_;
+  double measurement_variance_ = 0;
+  double acceleration_variance_ = 0;
   Eigen::Vector2d x_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2d p_ = Eigen::Matrix2d::Identity();
 };

@@ -25,7 +25,7 @@ class FrozenImuDetector {
   int64_t frozen_since_utime() const { return frozen_since_utime_; }      // its first repeated reading
 
  private:
-  int repeats_to_detect_;
+  int repeats_to_detect_ = 0;
   bool have_reading_ = false;
   Eigen::Vector3d gyro_ = Eigen::Vector3d::Zero(), accel_ = Eigen::Vector3d::Zero();
   int repeats_ = 0;

@@ -34,7 +34,7 @@ class HealthMonitor {
   HealthReport Assess(double wall_time, bool filter_healthy, int64_t filter_resets);
 
  private:
-  double timeout_;
+  double timeout_ = 0;
   bool have_robot_ = false, have_board_ = false;
   int64_t robot_utime_ = 0, board_utime_ = 0;
   double robot_wall_ = 0.0, board_wall_ = 0.0;

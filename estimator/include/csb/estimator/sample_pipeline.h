@@ -65,7 +65,7 @@ class SamplePipeline {
 
   StateEstimator estimator_;
   HealthMonitor health_;
-  int board_every_;
+  int board_every_ = 0;
   robot_output_t robot_msg_{};     // the robot sample being estimated, or the one waiting
   robot_output_t incoming_msg_{};  // a robot sample just decoded
   board_sensors_t board_msg_{};

@@ -35,7 +35,7 @@ class TruthRelayLoop {
   robot_state_t robot_out_{};
   board_state_t board_out_{};
   int64_t last_truth_us_ = -1;  // wall time of the last good truth message
-  int relayed_counter_, malformed_counter_, undecodable_counter_;
+  int relayed_counter_ = 0, malformed_counter_ = 0, undecodable_counter_ = 0;
 };
 
 }  // namespace csb::estimator

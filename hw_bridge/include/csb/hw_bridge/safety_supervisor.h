@@ -59,12 +59,12 @@ class SafetySupervisor {
   void Damping(const std::array<double, kNumMotors>& gain, std::array<double, kNumMotors>* torque) const;
   void Clamp(std::array<double, kNumMotors>* torque);
 
-  std::array<double, kNumMotors> torque_limit_;
-  std::array<double, kNumMotors> damping_;
-  std::array<double, kNumMotors> velocity_limit_;
-  int velocity_trip_samples_;
-  int64_t command_timeout_us_;
-  double max_command_torque_;
+  std::array<double, kNumMotors> torque_limit_{};
+  std::array<double, kNumMotors> damping_{};
+  std::array<double, kNumMotors> velocity_limit_{};
+  int velocity_trip_samples_ = 0;
+  int64_t command_timeout_us_ = 0;
+  double max_command_torque_ = 0;
 
   SupervisorMode mode_ = SupervisorMode::kSafeTorqueOff;
   SupervisorCounters counters_;

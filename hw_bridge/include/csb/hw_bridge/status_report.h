@@ -28,8 +28,8 @@ struct StatusInputs {
   const BoardCanCounters& board;
   CanTransportCounters can;
   LatencySummary answer_latency;
-  bool board_attached;
-  bool robot_live;  // a robot packet came recently
+  bool board_attached = false;
+  bool robot_live = false;  // a robot packet came recently
   int64_t transport_delay_us = -1;  // the measure carried to the controller on each robot output; -1: none
 };
 

@@ -35,13 +35,13 @@ inline int32_t GetI32(const uint8_t* buf, size_t offset) { return static_cast<in
 
 // IEEE-754 binary32, bit pattern copied (memcpy is the defined way to reinterpret it).
 inline void PutF32(uint8_t* buf, size_t offset, float value) {
-  uint32_t bits;
+  uint32_t bits = 0;
   std::memcpy(&bits, &value, sizeof bits);
   PutU32(buf, offset, bits);
 }
 inline float GetF32(const uint8_t* buf, size_t offset) {
   const uint32_t bits = GetU32(buf, offset);
-  float value;
+  float value = 0;
   std::memcpy(&value, &bits, sizeof value);
   return value;
 }

@@ -99,8 +99,8 @@ class ActiveSetQp {
   void RecordMultipliers();
   double MaxViolation(const Problem& p) const;
 
-  int n_;
-  int m_;
+  int n_ = 0;
+  int m_ = 0;
   ActiveSetQpOptions options_;
 
   Eigen::MatrixXd L_;  // Cholesky factor of H

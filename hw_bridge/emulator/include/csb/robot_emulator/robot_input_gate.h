@@ -52,7 +52,7 @@ class RobotInputGate {
  private:
   void Enter(int64_t now_us, InputState state);
 
-  int64_t timeout_us_;
+  int64_t timeout_us_ = 0;
   InputState state_ = InputState::kNoCommand;
   int64_t last_command_us_ = -1;
   std::array<double, kNumMotors> command_{};
