@@ -26,6 +26,14 @@ class BoundsTest(unittest.TestCase):
         self.assertEqual(bounds.violations(stop, table["stop"]), ["speed_steps.1.settle_time_s 8.5 (max 8.0)"])
         stop["speed_steps"][1]["settle_time_s"] = None
         self.assertIn("null", bounds.violations(stop, table["stop"])[0])
+        # A step the run left less time after than the bound: said so, and still out of bounds.
+        stop["speed_steps"][1].update(start_s=15.0, end_s=20.0)
+        self.assertEqual(bounds.violations(stop, table["stop"]),
+                         ["speed_steps.1.settle_time_s null (not settled in the 5 s the run left after the step, "
+                          "shorter than the bound)"])
+        stop["speed_steps"][1].update(end_s=30.0)
+        self.assertEqual(bounds.violations(stop, table["stop"]),
+                         ["speed_steps.1.settle_time_s null (not settled in the 15 s the run left after the step)"])
         stop["fell"] = True
         self.assertIn("fell True (must be False)", bounds.violations(stop, table["stop"]))
         velocity = {"fell": False, "qp_failures": 0, "rise_time_s": 21.0, "speed_window_start_s": 20.0,

@@ -49,13 +49,29 @@ def lookup(metrics, dotted):
     return value
 
 
+def _why_null(metrics, key, bound):
+    """Why a bounded figure is null. A speed step's settle time is null when the speed was not inside its band at
+    the run's end: said with the time the run left after the step, which may be shorter than the bound itself
+    (then the run could not show the bound kept, and the draw counts as out of it)."""
+    parts = key.split(".")
+    if len(parts) == 3 and parts[0] == "speed_steps" and parts[2] == "settle_time_s":
+        start = lookup(metrics, f"speed_steps.{parts[1]}.start_s")
+        end = lookup(metrics, f"speed_steps.{parts[1]}.end_s")
+        if start is not None and end is not None:
+            left = end - start
+            if "max" in bound and left < bound["max"]:
+                return f"not settled in the {left:.3g} s the run left after the step, shorter than the bound"
+            return f"not settled in the {left:.3g} s the run left after the step"
+    return "not measured, or never inside its band"
+
+
 def violations(metrics, bounds):
     """The bounds `metrics` breaks, each as 'key value (bound)'; empty when it keeps all of them."""
     broken = []
     for key, bound in bounds.items():
         value = lookup(metrics, key)
         if value is None:
-            broken.append(f"{key} null (not measured, or never inside its band)")
+            broken.append(f"{key} null ({_why_null(metrics, key, bound)})")
             continue
         if "equals" in bound and value != bound["equals"]:
             broken.append(f"{key} {value} (must be {bound['equals']})")
