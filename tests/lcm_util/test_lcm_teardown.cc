@@ -63,7 +63,10 @@ class CapturedStderr {
     dup2(fileno(f), STDERR_FILENO);
     std::fclose(f);
   }
-  ~CapturedStderr() { Restore(); }
+  ~CapturedStderr() {
+    Restore();
+    unlink(path_.c_str());
+  }
   void Restore() {
     if (saved_ < 0) return;
     std::fflush(stderr);

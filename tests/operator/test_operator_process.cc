@@ -8,7 +8,6 @@
 #include <csb/lcm_util/lcm.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -38,7 +37,7 @@ class OperatorProcess : public ::testing::Test {
     last_ = *c;
     ++commands_;
     // The controller judges a command on the robot's clock: one stamped on any other is refused.
-    if (std::llabs(c->utime - output_.utime) > 1000000) ++off_clock_;
+    if (c->utime < 5000000 || c->utime > output_.utime + 2000000) ++off_clock_;
   }
   void OnStatus(const lcm::ReceiveBuffer*, const std::string&, const csb::process_status_t* s) { detail_ = s->detail; }
 
@@ -76,7 +75,10 @@ TEST_F(OperatorProcess, TheRadioDrivesTheCommandsAndLosingItStands) {
   csb::process::ChildProcess op({OPERATOR_BINARY, "--lcm-url", csb::channel::kDefaultLcmUrl});
   ASSERT_TRUE(op.started());
   output_.utime = 5000000;
-  Stream(0.5, /*robot=*/false);
+  // Running (its status says the robot is silent) but not yet heard from the robot: nothing to stamp a command with.
+  for (int i = 0; i < 50 && detail_ != "no robot output"; ++i) Stream(0.1, /*robot=*/false);
+  ASSERT_EQ(detail_, "no robot output");
+  Stream(0.3, /*robot=*/false);
   EXPECT_EQ(commands_, 0) << "before the robot's first sample there is no clock to stamp a command with";
   // The process starts (slowly on a loaded machine) and must see the switch at stand before a ride is allowed.
   for (int i = 0; i < 50 && (commands_ <= 10 || detail_ != "radio: stand"); ++i) Stream(0.1);

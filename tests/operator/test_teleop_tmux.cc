@@ -98,8 +98,9 @@ class TeleopInTmux : public ::testing::Test {
   void OnCommand(const lcm::ReceiveBuffer*, const std::string&, const operator_command_t* c) {
     last_ = *c;
     ++commands_;
-    // The controller judges a command on the estimator's clock: one stamped on any other is refused.
-    if (std::llabs(c->utime - utime_.load()) > 1000000) ++off_clock_;
+    // The controller judges a command on the estimator's clock: one stamped on any other is refused. (Not against
+    // the newest board state's time: commands pile up while a slow tmux call holds this thread.)
+    if (c->utime < 1000000 || c->utime > utime_.load() + 1000000) ++off_clock_;
   }
   // Collects the teleop's commands for `seconds`.
   void Run(double seconds) {

@@ -74,7 +74,7 @@ class FaultProxy {
   struct Pending {
     int64_t release_us = 0;
     int64_t order = 0;  // arrival order: equal release times keep it
-    int64_t robot_seq = 0;  // sample_seq of a robot state, else -1
+    int64_t robot_seq = -1;  // sample_seq of a robot state, else -1
     std::string channel;
     std::vector<uint8_t> bytes;
     bool operator>(const Pending& o) const {

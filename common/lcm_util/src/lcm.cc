@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -73,27 +74,34 @@ std::vector<long> TaskIds() {
   return ids;
 }
 
-// Whether thread `id` of this process is blocked in select() or pselect6(): its first field in
-// /proc/self/task/ID/syscall, which reads "running" while it runs.
-bool InSelect(long id) {
+enum class ThreadState { kInSelect, kElsewhere, kUnknown };
+
+// Whether thread `id` of this process is blocked in select() or pselect6(): the first field of
+// /proc/self/task/ID/syscall, which reads "running" while it runs. kUnknown: the file cannot be read at all.
+ThreadState StateOf(long id) {
   std::ifstream in("/proc/self/task/" + std::to_string(id) + "/syscall");
+  if (!in) return ThreadState::kUnknown;
   long number = -1;
-  if (!(in >> number)) return false;
+  if (!(in >> number)) return ThreadState::kElsewhere;
 #ifdef SYS_select
-  if (number == SYS_select) return true;
+  if (number == SYS_select) return ThreadState::kInSelect;
 #endif
-  return number == SYS_pselect6;
+  return number == SYS_pselect6 ? ThreadState::kInSelect : ThreadState::kElsewhere;
 }
 
 // Waits, at most `timeout_us`, until a thread the process did not have before (`before`) sleeps in select(): LCM's
-// receive thread back in its loop, past any recvmsg() it began before the placeholders were in.
+// receive thread back in its loop, past any recvmsg() it began before the placeholders were in. Returns at once
+// where /proc cannot say (no task list, an unreadable syscall file): the rare race line is then let through.
 void AwaitNewThreadInSelect(const std::vector<long>& before, int64_t timeout_us) {
+  if (before.empty()) return;
   const int64_t end = MonotonicMicros() + timeout_us;
   while (MonotonicMicros() < end) {
     for (long id : TaskIds()) {
       bool known = false;
       for (long old : before) known = known || old == id;
-      if (!known && InSelect(id)) return;
+      if (known) continue;
+      const ThreadState state = StateOf(id);
+      if (state != ThreadState::kElsewhere) return;
     }
     const timespec pause{0, 200000};
     nanosleep(&pause, nullptr);
@@ -133,6 +141,7 @@ void StderrDiversion::Restore() {
   while ((n = read(pipe_, buffer, sizeof(buffer))) > 0) text.append(buffer, static_cast<size_t>(n));
   close(pipe_);
   pipe_ = -1;
+  std::cerr.clear();  // a write that met a full pipe (it does not block) left the stream failed
   size_t start = 0;
   while (start < text.size()) {
     size_t end = text.find('\n', start);
@@ -161,7 +170,7 @@ Lcm::Lcm(const std::string& url) : lcm::LCM(url) {
     setup_stderr.Begin();
     const std::array<int, kSetupDescriptors> before = LowestFree();
     const std::vector<long> threads_before = TaskIds();
-    getFileno();  // starts the receive thread and runs the self test (lcm_mpudpm.c: setup_recv_parts)
+    const int receive_fd = getFileno();  // starts the receive thread and runs the self test (setup_recv_parts)
     for (int fd : before) {
       if (!IsFree(fd)) continue;
       const int s = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
@@ -175,7 +184,7 @@ Lcm::Lcm(const std::string& url) : lcm::LCM(url) {
         close(s);
       }
     }
-    AwaitNewThreadInSelect(threads_before, 1000000);
+    if (receive_fd >= 0) AwaitNewThreadInSelect(threads_before, 1000000);
     setup_stderr.Restore();
   }
   lock_.unlock();

@@ -6,7 +6,7 @@ namespace csb::controller {
 struct RideSettings {
   double frequency = 0;      // w at rest, rad/s
   double frequency_max = 0;  // w at and above frequency_full_speed, rad/s: thrust grows as w^2 at a given swing
-  // w at and above frequency_full_speed while the gait brakes (its thrust against the motion), rad/s: a fast
+  // w at and above frequency_full_speed while the gait brakes (its thrust against the asked direction), rad/s: a fast
   // braking gait at speed made the rider fall where a slower one did not.
   double brake_frequency_max = 0;
   double frequency_full_speed = 0;  // m/s, |v| from which w = frequency_max (linear in |v| below)

@@ -21,7 +21,9 @@
 // fails with EBADF and the thread prints `udp_read_packet -- recvmsg: Bad file descriptor` (or select()'s twin)
 // and goes back to select(), harmlessly. The constructor diverts stderr from before the self test until the
 // receive thread is seen asleep in select() (/proc/self/task/TID/syscall) with the placeholders in place, so a
-// line printed late by a preempted thread is inside the diversion too, and passes everything else through.
+// line printed late by a preempted thread is inside the diversion too, and passes everything else through. The
+// diversion is the process's: create handles before other threads print much (the pipe does not block, and what
+// does not fit in it is lost) or fork children (one forked meanwhile keeps the pipe as its stderr).
 //
 // The teardown line `lcm_mpudpm.c thread_msg_pipe write: cancel_select: Bad file descriptor` comes from the same
 // function: lcm_destroy() closes the thread's pipe and only then unsubscribes what is still subscribed, and each
