@@ -40,6 +40,9 @@ class BoundsTest(unittest.TestCase):
                     "speed_rms_error_last_10s": 0.015, "mean_speed_last_10s": 0.485, "lateral_drift_max": 0.1}
         self.assertEqual(bounds.violations(velocity, table["velocity"]),
                          ["rise_time_s 21 (below speed_window_start_s 20.0)"])
+        velocity["rise_time_s"] = None
+        self.assertEqual(bounds.violations(velocity, table["velocity"]),
+                         ["rise_time_s null (the speed never reached 90 % of the asked speed)"])
 
     def test_unusable_tables_are_refused(self):
         with tempfile.TemporaryDirectory() as d:

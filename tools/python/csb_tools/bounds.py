@@ -62,6 +62,8 @@ def _why_null(metrics, key, bound):
             if "max" in bound and left < bound["max"]:
                 return f"not settled in the {left:.3g} s the run left after the step, shorter than the bound"
             return f"not settled in the {left:.3g} s the run left after the step"
+    if key == "rise_time_s":
+        return "the speed never reached 90 % of the asked speed"
     return "not measured, or never inside its band"
 
 
