@@ -37,8 +37,7 @@ void StackLauncher::OnStatus(const lcm::ReceiveBuffer* rbuf, const std::string&)
 }
 
 void StackLauncher::OnRobotOutput(const lcm::ReceiveBuffer*, const std::string&, const robot_output_t* msg) {
-  robot_utime_ = msg->utime;
-  robot_arrival_us_ = MonotonicMicros();
+  robot_clock_.OnSample(msg->utime, MonotonicMicros());
 }
 
 void StackLauncher::Pump(int timeout_ms) {
@@ -126,7 +125,7 @@ void StackLauncher::CommandDamping(double seconds) {
   while (MonotonicMicros() < end) {
     operator_command_t damping{};
     const int64_t now = MonotonicMicros();
-    damping.utime = robot_utime_ < 0 ? now : robot_utime_ + (now - robot_arrival_us_);
+    damping.utime = robot_clock_.Now(now).value_or(now);  // before any robot sample: the launcher's own clock
     damping.mode = operator_command_t::MODE_DAMPING;
     damping.num_path_points = 0;
     lcm_->publish(channel::kOperatorCommand, &damping);

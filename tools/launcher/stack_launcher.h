@@ -14,6 +14,7 @@
 #include <csb/robot_output_t.hpp>
 
 #include "csb/process/child_process.h"
+#include "csb/sample_clock.h"
 #include "heartbeat_watch.h"
 #include "launch_plan.h"
 
@@ -46,7 +47,7 @@ class StackLauncher {
   std::string run_dir_;
   std::vector<Running> running_;
   HeartbeatWatch watch_;
-  int64_t robot_utime_ = -1, robot_arrival_us_ = 0;
+  SampleClock robot_clock_;  // the robot's, which the controller judges the damping command by
 };
 
 }  // namespace csb::launch

@@ -4,7 +4,8 @@
 // The controller judges an operator command's age on the estimator's clock (lockstep simulated time, or the
 // robot's), so there is no time to stamp a command with before the first sample: the publisher's own monotonic
 // clock would be another clock, and the controller refuses such a command as from the future or as stale. Now()
-// says so (nullopt) and the caller publishes nothing until then.
+// says so (nullopt): the operator and the teleop publish nothing until then; the launcher's damping on Ctrl-C goes
+// out on its own clock regardless.
 #pragma once
 
 #include <algorithm>
