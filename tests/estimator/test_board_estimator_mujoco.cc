@@ -89,36 +89,36 @@ double HeadingDrift(const PadMotion& pads, double seconds, double standstill_s, 
     s.gyro.z() += gyro_bias;
     filter.Update(s);
   };
+  // `steps` simulator steps with the pads held, the filter fed every second one (1 kHz) when `feeding`.
+  auto run = [&](int steps, bool feeding) {
+    for (int i = 0; i < steps; ++i) {
+      if (feeding && i % 2 == 0) feed();
+      hold_pads();
+      mj_step(m.get(), d.get());
+    }
+  };
+  auto start_filter = [&] {
+    filter.Reset(Eigen::Vector3d(d->qpos[ix.board_qpos], d->qpos[ix.board_qpos + 1], BoardYaw(d.get(), ix)));
+  };
   const int standstill_steps = static_cast<int>(std::lround(standstill_s / m->opt.timestep));
   hold_pads();
   for (int i = 0; i < 2000; ++i) mj_step(m.get(), d.get());  // settle on the wheels
   if (standstill_steps > 0) {
     // Standing first, as the robot does before it rides, with the filter running; then pushed to 0.5 m/s in 1 s.
-    filter.Reset(Eigen::Vector3d(d->qpos[ix.board_qpos], d->qpos[ix.board_qpos + 1], BoardYaw(d.get(), ix)));
-    for (int i = 0; i < standstill_steps; ++i) {
-      if (i % 2 == 0) feed();
-      hold_pads(), mj_step(m.get(), d.get());
-    }
+    start_filter();
+    run(standstill_steps, true);
     motion_start = d->time;
     const int board_body = m->jnt_bodyid[mj_name2id(m.get(), mjOBJ_JOINT, "board")];
     d->xfrc_applied[6 * board_body + 1] = 0.5 * mj_getTotalmass(m.get());  // 0.5 m/s^2 along the board
-    for (int i = 0; i < 2000; ++i) {
-      if (i % 2 == 0) feed();
-      hold_pads(), mj_step(m.get(), d.get());
-    }
+    run(2000, true);
     d->xfrc_applied[6 * board_body + 1] = 0.0;
   } else {
     motion_start = d->time;
     d->qvel[ix.board_dof + 1] = 0.5;  // along the board (world +y in the default pose)
-    for (int i = 0; i < 2000; ++i) hold_pads(), mj_step(m.get(), d.get());  // wheels spin up, the turn sets in
-    filter.Reset(Eigen::Vector3d(d->qpos[ix.board_qpos], d->qpos[ix.board_qpos + 1], BoardYaw(d.get(), ix)));
+    run(2000, false);                 // wheels spin up, the turn sets in
+    start_filter();
   }
-  const int steps = static_cast<int>(std::lround(seconds / m->opt.timestep));
-  for (int i = 0; i <= steps; ++i) {
-    if (i % 2 == 0) feed();
-    hold_pads();
-    mj_step(m.get(), d.get());
-  }
+  run(static_cast<int>(std::lround(seconds / m->opt.timestep)) + 1, true);
   if (bias_error != nullptr) *bias_error = filter.gyro_bias() - gyro_bias;
   return std::remainder(filter.theta() - BoardYaw(d.get(), ix), 2.0 * M_PI);
 }
