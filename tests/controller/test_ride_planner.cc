@@ -52,6 +52,17 @@ class RidePlannerTest : public ::testing::Test {
       max_joint_ = std::max({max_joint_, std::fabs(ref_.hip_yaw[0]), std::fabs(ref_.hip_yaw[1])});
     }
   }
+  // Asked forward and driving forward at 0.3 m/s, then the board kicked backwards near rest (feet slipping on the
+  // pads): the thrust still drives forward. Braking is judged against the asked direction, so this is not braking.
+  void KickBackwardsWhileDriving() {
+    cmd_.desired_speed = 1.5;
+    board_.speed = board_.yd = 0.3;
+    Run(3.0);
+    ASSERT_GT(debug_.amplitude, 0.0);
+    board_.speed = board_.yd = -0.15;
+    Run(0.01);
+    ASSERT_GT(debug_.amplitude, 0.0);
+  }
 
   RideSettings settings_;
   RidePlanner planner_;
@@ -206,14 +217,8 @@ TEST_F(RidePlannerTest, BrakingSwingHasItsOwnLimit) {
   board_.speed = board_.yd = -0.3;  // riding backwards the same command drives: the driving limit again
   Run(0.1);
   EXPECT_NEAR(debug_.pad_amplitude, -settings_.pad_amplitude_max, 1e-12);
-  // Asked forward and driving forward, a board kicked backwards on slipping feet is not braked: the driving limit.
-  cmd_.desired_speed = 1.5;
-  Run(3.0);
-  ASSERT_GT(debug_.amplitude, 0.0);
-  board_.speed = board_.yd = -0.15;
-  Run(0.01);
-  ASSERT_GT(debug_.amplitude, 0.0);
-  EXPECT_NEAR(debug_.pad_amplitude, settings_.pad_amplitude_max, 1e-12);
+  ASSERT_NO_FATAL_FAILURE(KickBackwardsWhileDriving());
+  EXPECT_NEAR(debug_.pad_amplitude, settings_.pad_amplitude_max, 1e-12);  // the driving limit
 }
 
 TEST_F(RidePlannerTest, GaitIsFasterAtSpeed) {
@@ -430,15 +435,8 @@ TEST_F(RidePlannerTest, BrakingGaitGoesNoFasterThanItsOwnLimit) {
   Run(0.1);
   EXPECT_LT(debug_.amplitude, 0.0);
   EXPECT_NEAR(debug_.frequency, settings_.frequency_max, 1e-9);
-  // Braking is decided as for the swing, against the asked direction: asked forward and driving forward, a board
-  // kicked backwards near rest on slipping feet keeps the driving gait's frequency at its speed.
-  cmd_.desired_speed = 1.5;
-  board_.speed = board_.yd = 0.3;
-  Run(3.0);
-  ASSERT_GT(debug_.amplitude, 0.0);
-  board_.speed = board_.yd = -0.15;
-  Run(0.01);
-  ASSERT_GT(debug_.amplitude, 0.0);
+  // Braking is decided as for the swing: the kicked board keeps the driving gait's frequency at its speed.
+  ASSERT_NO_FATAL_FAILURE(KickBackwardsWhileDriving());
   const double ramp = 0.15 / settings_.frequency_full_speed;
   EXPECT_NEAR(debug_.frequency, settings_.frequency + (settings_.frequency_max - settings_.frequency) * ramp, 1e-9);
 }
