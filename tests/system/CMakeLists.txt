@@ -65,8 +65,8 @@ csb_add_gtest(test_real_wheels SOURCES test_real_wheels.cc LIBS csb_process yaml
 # 0.8 and 1 m/s from rest level off at 0.62 m/s, upright, the gait's thrust at its limits (with the pyramidal cone the
 # front foot crept off its pad and both fell at 15.6 s); braking 1 -> 0.3 m/s settles in 8.4 s (the lateral budget
 # binds the braking gait at speed); one degree up rolls back (-0.14 m/s): g sin(1 deg) = 0.17 m/s^2 against the
-# gait's 0.093 of gross thrust; after the shove the speed never settles within 0.05 m/s of 0.6 (0.6 m/s is the top
-# speed's edge: the gait's ripple and its last 0.05 m/s of thrust); at Crr 0.01 the speed levels off at 0.35 m/s,
+# gait's 0.093 of gross thrust; the shove is taken out in 7.6 s, not 5 (0.6 m/s is the top speed's edge: the gait's
+# ripple and its last 0.05 m/s of thrust, and it peaks at 0.99 m/s); at Crr 0.01 the speed levels off at 0.34 m/s,
 # upright. One degree down at 0.5 m/s is held by the braking swing's own limit (0.15 rad), at the edge of what the
 # braking gait holds: 1.1 degrees at 0.5 m/s, or 1 degree at 0.6 m/s, runs away. Run one by hand:
 # tests/run_in_netns.sh build/tests/system/test_real_wheels --gtest_filter=RealWheels.<name>
